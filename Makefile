@@ -1,0 +1,81 @@
+# bladesh: see README. Run ./configure first; it writes config.mk.
+-include config.mk
+
+VERSION = 0.1.0
+B = build
+CFLAGS_ALL = $(CFLAGS) -Ilua-free-interp -Isrc -DBLADESH_VERSION='"$(VERSION)"'
+
+LFI_SRC  = $(wildcard lua-free-interp/lfi_*.c)
+CORE_SRC = $(wildcard src/bl_*.c)
+SHELL_SRC = $(wildcard src/sh_*.c)
+MAIN_SRC = src/main.c
+UNIT_SRC = $(wildcard tests/unit/test_*.c)
+BENCH_SRC = $(wildcard tests/bench/bench_*.c)
+TESTLIB_SRC = $(wildcard tests/unit/tlib_*.c)
+
+LFI_OBJ  = $(LFI_SRC:%.c=$(B)/%.o)
+CORE_OBJ = $(CORE_SRC:%.c=$(B)/%.o)
+SHELL_OBJ = $(SHELL_SRC:%.c=$(B)/%.o)
+TESTLIB_OBJ = $(TESTLIB_SRC:%.c=$(B)/%.o)
+UNIT_BIN = $(UNIT_SRC:tests/unit/%.c=$(B)/tests/%)
+BENCH_BIN = $(BENCH_SRC:tests/bench/%.c=$(B)/tests/%)
+
+LIBLFI = $(B)/liblfi.a
+LIBCORE = $(B)/libbladecore.a
+LIBSHELL = $(B)/libbladeshell.a
+
+all: bladesh
+
+config.mk:
+	@echo "run ./configure first (./configure --install-deps on a fresh machine)" >&2; exit 1
+
+$(B)/%.o: %.c config.mk
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS_ALL) -MMD -MP -c -o $@ $<
+
+$(LIBLFI): $(LFI_OBJ)
+	@mkdir -p $(dir $@)
+	rm -f $@; ar rcs $@ $^
+$(LIBCORE): $(CORE_OBJ)
+	@mkdir -p $(dir $@)
+	rm -f $@; ar rcs $@ $^
+$(LIBSHELL): $(SHELL_OBJ)
+	@mkdir -p $(dir $@)
+	rm -f $@; ar rcs $@ $^
+
+bladesh: $(B)/src/main.o $(LIBSHELL) $(LIBCORE) $(LIBLFI)
+	$(CC) $(LDFLAGS) -o $@ $^ $(LIBS_EDIT) $(LIBS_NUM) -lutil
+
+$(B)/tests/%: tests/unit/%.c $(TESTLIB_OBJ) $(LIBSHELL) $(LIBCORE) $(LIBLFI) config.mk
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS_ALL) -Itests/unit $(LDFLAGS) -o $@ $< $(TESTLIB_OBJ) $(LIBSHELL) $(LIBCORE) $(LIBLFI) $(LIBS_EDIT) $(LIBS_NUM) -lutil
+
+$(B)/tests/bench_%: tests/bench/bench_%.c $(LIBCORE) config.mk
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS_ALL) $(LDFLAGS) -o $@ $< $(LIBCORE) $(LIBS_NUM)
+
+tests-build: bladesh $(UNIT_BIN)
+
+check: tests-build
+	sh tests/run.sh
+
+bench: bladesh $(BENCH_BIN)
+	sh tests/bench/run.sh
+
+figures: bladesh
+	@if [ -f scripts/figures.sh ]; then sh scripts/figures.sh; else echo "make figures: no figures yet"; fi
+
+man: bladesh
+	sh man/gen.sh
+
+install: bladesh
+	mkdir -p $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(PREFIX)/share/man/man1 $(DESTDIR)$(PREFIX)/share/man/man7
+	cp bladesh $(DESTDIR)$(PREFIX)/bin/bladesh
+	cp man/bladesh.1 $(DESTDIR)$(PREFIX)/share/man/man1/bladesh.1
+	cp man/bladesh.7 $(DESTDIR)$(PREFIX)/share/man/man7/bladesh.7
+
+clean:
+	rm -rf $(B) bladesh
+
+.PHONY: all check bench figures man install clean tests-build
+-include $(shell find $(B) -name '*.d' 2>/dev/null)

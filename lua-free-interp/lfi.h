@@ -1,0 +1,177 @@
+/* lfi.h: the lua-free-interp command language, a small Tcl-like language.
+ *
+ * Everything is a command. A script is a sequence of commands separated by
+ * newlines or ';'. A command is a list of words; the first word names the
+ * command. Values are strings. The host registers commands with lfi_register
+ * and reads key=value arguments with the lfi_keys_* API.
+ *
+ * The interpreter has no global state: every piece of state hangs off an
+ * lfi_interp, so two interpreters can live in one process.
+ */
+#ifndef LFI_H
+#define LFI_H
+
+#include <stddef.h>
+#include <stdarg.h>
+
+typedef struct lfi_interp lfi_interp;
+
+/* Completion codes of a command or of a script. */
+typedef enum {
+	LFI_OK = 0,
+	LFI_ERROR = 1,
+	LFI_RETURN = 2,
+	LFI_BREAK = 3,
+	LFI_CONTINUE = 4
+} lfi_status;
+
+/* A command handler. argv[0] is the command name; all words are already
+ * substituted. argv[argc] is NULL. The handler sets the result with
+ * lfi_set_result* and returns LFI_OK, or sets an error with lfi_error* and
+ * returns LFI_ERROR. */
+typedef lfi_status (*lfi_cmd_fn)(lfi_interp *in, int argc, char **argv, void *client);
+
+/* Called when the interpreter is freed or the command is replaced. */
+typedef void (*lfi_free_fn)(void *client);
+
+typedef struct lfi_cmddef {
+	const char *name;       /* command name */
+	lfi_cmd_fn fn;          /* handler */
+	void *client;           /* passed to fn */
+	lfi_free_fn free_client;/* may be NULL */
+	const char *synopsis;   /* one line: "set NAME ?VALUE?" */
+	const char *help;       /* paragraphs separated by blank lines; may be NULL */
+	const char *const *keys;/* NULL-terminated key names for completion; may be NULL */
+} lfi_cmddef;
+
+/* ---- life cycle ---- */
+lfi_interp *lfi_new(void);          /* with all built-in commands; NULL if out of memory */
+void lfi_free(lfi_interp *in);
+
+/* Registers (or replaces) a command. The strings in def are copied. */
+int lfi_register(lfi_interp *in, const lfi_cmddef *def);
+
+/* Looks up a command's definition; NULL if none. */
+const lfi_cmddef *lfi_lookup(lfi_interp *in, const char *name);
+
+/* Calls fn(def, ctx) for every command in name order. */
+void lfi_foreach_command(lfi_interp *in, void (*fn)(const lfi_cmddef *def, void *ctx), void *ctx);
+
+/* ---- evaluation ---- */
+/* Evaluates a script. file names the source for error messages ("-c",
+ * "<stdin>", a path); line is the line number of the first line of text.
+ * The text may contain any bytes; a NUL byte is an error, not an end. */
+lfi_status lfi_eval(lfi_interp *in, const char *text, size_t len, const char *file, int line);
+
+/* Reads and evaluates a file (the `source` command). */
+lfi_status lfi_source(lfi_interp *in, const char *path);
+
+/* Returns 1 if text is a complete script (balanced braces, brackets and
+ * quotes, no trailing backslash), so a REPL knows whether to read more. */
+int lfi_complete(const char *text, size_t len);
+
+/* ---- results and errors ---- */
+const char *lfi_result(lfi_interp *in);
+void lfi_set_result(lfi_interp *in, const char *s);
+void lfi_set_resultf(lfi_interp *in, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+/* Sets the result to a number formatted with the interpreter's precision
+ * (shortest round-trip form by default). */
+void lfi_set_result_double(lfi_interp *in, double x);
+void lfi_set_result_int(lfi_interp *in, long long x);
+/* Formats a number as lfi_set_result_double does; buf needs 32 bytes. */
+const char *lfi_format_double(lfi_interp *in, double x, char *buf);
+
+/* Sets an error message; the location is the command being executed. */
+void lfi_error(lfi_interp *in, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+/* Same, with the location of argument word argi of the current command. */
+void lfi_error_at_arg(lfi_interp *in, int argi, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
+
+/* After lfi_eval returned LFI_ERROR: the whole report,
+ *   FILE:LINE:COL: message
+ *       source line
+ *       ^
+ * possibly followed by "    called from FILE:LINE:COL" lines. */
+const char *lfi_error_report(lfi_interp *in);
+/* The bare message of the last error. */
+const char *lfi_error_message(lfi_interp *in);
+
+/* Asks a running evaluation to stop at the next command boundary with the
+ * error "interrupted". Safe to call from a signal handler. */
+void lfi_interrupt(lfi_interp *in);
+/* Non-zero when an interrupt is pending; long host commands poll it. */
+int lfi_interrupted(lfi_interp *in);
+void lfi_clear_interrupt(lfi_interp *in);
+
+/* ---- variables ---- */
+/* Global or current-frame variables; lfi_getvar returns NULL if unset. */
+int lfi_setvar(lfi_interp *in, const char *name, const char *value);
+const char *lfi_getvar(lfi_interp *in, const char *name);
+
+/* ---- output ---- */
+/* puts/echo write through these; default stdout and stderr. */
+void lfi_set_output(lfi_interp *in, void (*write)(void *ctx, int is_err, const char *s, size_t n), void *ctx);
+
+/* ---- lists ---- */
+/* Splits a list into elements (Tcl rules). Returns the count, or -1 with an
+ * error set. *elems is malloc'd; free it with lfi_list_free. */
+int lfi_list_split(lfi_interp *in, const char *list, char ***elems);
+void lfi_list_free(char **elems, int n);
+/* Joins elements into a properly quoted list; malloc'd. */
+char *lfi_list_join(int n, char *const *elems);
+
+/* ---- numbers ---- */
+/* Parse a whole word as a number; on failure set an error at argument argi
+ * (or at the command if argi < 0) naming what was expected. */
+int lfi_get_double(lfi_interp *in, const char *s, double *out, int argi);
+int lfi_get_int(lfi_interp *in, const char *s, long long *out, int argi);
+
+/* ---- key=value arguments ---- */
+typedef enum {
+	LFI_KEY_DOUBLE,
+	LFI_KEY_INT,
+	LFI_KEY_STRING,
+	LFI_KEY_ENUM,   /* one of the '|' separated words in choices */
+	LFI_KEY_LIST,   /* a list of doubles */
+	LFI_KEY_BOOL    /* yes/no, on/off, true/false, 1/0 */
+} lfi_keytype;
+
+typedef struct lfi_keyspec {
+	const char *name;
+	lfi_keytype type;
+	int required;
+	const char *choices;   /* LFI_KEY_ENUM: "bdf|bs23" */
+	const char *doc;       /* short description, for help and errors */
+} lfi_keyspec;
+
+typedef struct lfi_keys lfi_keys;
+
+/* Parses argv[first..argc-1]. Words of the form key=value are matched
+ * against specs (terminated by an entry with name NULL); every unknown key
+ * is reported by name, with the list of valid keys; a duplicate key is an
+ * error; a missing required key is reported by name. Words without '=' are
+ * positional and are collected in order if npos_max allows them. Returns
+ * NULL with the error set. */
+lfi_keys *lfi_keys_parse(lfi_interp *in, int argc, char **argv, int first,
+			 const lfi_keyspec *specs, int npos_min, int npos_max);
+void lfi_keys_free(lfi_keys *k);
+
+int lfi_keys_has(const lfi_keys *k, const char *name);
+int lfi_keys_npos(const lfi_keys *k);
+const char *lfi_keys_pos(const lfi_keys *k, int i);
+
+/* Typed getters. If the key is absent, *out = dflt and LFI_OK. If present
+ * but malformed (not a number, not one of the choices, out of range for
+ * int), set an error at that word and return LFI_ERROR. */
+lfi_status lfi_keys_double(lfi_interp *in, lfi_keys *k, const char *name, double dflt, double *out);
+lfi_status lfi_keys_int(lfi_interp *in, lfi_keys *k, const char *name, long long dflt, long long *out);
+lfi_status lfi_keys_string(lfi_interp *in, lfi_keys *k, const char *name, const char *dflt, const char **out);
+/* Returns the index of the choice in choices. */
+lfi_status lfi_keys_enum(lfi_interp *in, lfi_keys *k, const char *name, int dflt, int *out);
+lfi_status lfi_keys_bool(lfi_interp *in, lfi_keys *k, const char *name, int dflt, int *out);
+/* *out is malloc'd (free it); *n its length; absent gives *out = NULL, *n = 0. */
+lfi_status lfi_keys_list(lfi_interp *in, lfi_keys *k, const char *name, double **out, int *n);
+
+/* Reports an error at the word of key name (for range checks by the host). */
+void lfi_keys_error(lfi_interp *in, lfi_keys *k, const char *name, const char *fmt, ...) __attribute__((format(printf, 4, 5)));
+
+#endif

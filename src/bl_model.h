@@ -1,0 +1,128 @@
+/* bl_model.h: the model a user builds (materials, sections, blades, shrouds,
+ * friction elements, damping, speed, excitation) and its assembly into a
+ * bl_system (bl_system.h). No interpreter here.
+ *
+ * Units are SI throughout: m, kg, s, N, rad. Speeds in rpm only at the
+ * interface (bl_model.rpm).
+ */
+#ifndef BL_MODEL_H
+#define BL_MODEL_H
+
+#include "bl_system.h"
+
+typedef struct bl_material {
+	double E;       /* Young's modulus, Pa */
+	double nu;      /* Poisson ratio; G = E / (2 (1 + nu)) unless G > 0 given */
+	double G;       /* shear modulus, Pa (0: from E and nu) */
+	double rho;     /* density, kg/m^3 */
+} bl_material;
+
+/* Cross-section: A, J_z = int eta^2 dA (bending in xy), J_eta = int zeta^2 dA,
+ * J_p = J_z + J_eta, J_k torsion constant. */
+typedef struct bl_section {
+	double A, Jz, Jeta, Jp, Jk;
+} bl_section;
+
+/* Rectangle b (along z) x h (along y, the bending direction): A = b h,
+ * J_z = b h^3 / 12, J_eta = h b^3 / 12, J_k by Saint-Venant's series. */
+int bl_section_rect(double b, double h, bl_section *s, bl_err *e);
+
+/* Rigid shroud at the blade tip (the last node is its centre of gravity). */
+typedef struct bl_shroud {
+	double m;       /* m_s, kg */
+	double Ixi;     /* about the blade axis x, kg m^2 */
+	double Ieta;    /* about y */
+	double Izeta;   /* about z */
+} bl_shroud;
+
+typedef struct bl_blade_def {
+	bl_material mat;
+	int nel;                /* number of beam elements, >= 1 */
+	double *len;            /* nel element lengths, m (sum = L) */
+	bl_section *sec;        /* nel sections (a tapered blade varies them) */
+	double r0;              /* root radius, m */
+	bl_shroud shroud;       /* m = 0: no shroud */
+	int lumped;             /* 0: consistent mass (default), 1: lumped */
+} bl_blade_def;
+
+/* Friction element k between blade k (contact A) and blade k+1 (contact B). */
+typedef struct bl_friction_def {
+	double me;      /* mass, kg */
+	double ke;      /* spring to each shroud's v, N/m */
+	double re;      /* radius of its centre of gravity, m */
+	double beta, delta; /* wedge angles, rad */
+	double rA, rB;  /* contact arms, m */
+	double Fp;      /* static pull, N */
+	bl_law law;     /* friction law of both contacts */
+} bl_friction_def;
+
+typedef enum { BL_DAMP_NONE, BL_DAMP_RATIO, BL_DAMP_ALPHABETA } bl_damp_kind;
+typedef struct bl_damping_def {
+	bl_damp_kind kind;
+	double zeta;        /* BL_DAMP_RATIO: ratio of the two lowest bending modes */
+	double alpha, beta; /* BL_DAMP_ALPHABETA */
+} bl_damping_def;
+
+typedef enum { BL_EXC_NONE, BL_EXC_HARMONIC, BL_EXC_PULSES, BL_EXC_TABLE } bl_exc_kind;
+/* Excitation of the whole row or ring, applied to v of each blade's shroud. */
+typedef struct bl_excitation_def {
+	bl_exc_kind kind;
+	double F0;          /* N */
+	double freq;        /* harmonic, Hz */
+	int phase_given;    /* 0: blade j lags by j sigma, sigma = 2 pi f dtheta / omega0 */
+	double phase;       /* given inter-blade phase, rad (blade j lags by j phase) */
+	double period, tau; /* pulses: T_b, width; blade j delayed by j dtheta / omega0 */
+	int delay_given;
+	double delay;       /* given inter-blade delay, s */
+	double t_off;       /* switch-off, s (INFINITY: never) */
+	int ntab;           /* table: samples (t, F) applied to blade tab_blade (-1: all) */
+	double *tab_t, *tab_f;
+	int tab_blade;
+	unsigned blade_mask_all; /* reserved */
+} bl_excitation_def;
+
+typedef struct bl_model {
+	int nblades;            /* >= 1 */
+	bl_blade_def *blades;   /* nblades definitions (mistuning: they may differ) */
+	int ring;               /* 0: row (nblades-1 elements), 1: closed ring (nblades) */
+	int nfric;              /* friction elements present: 0, or as ring/row implies */
+	bl_friction_def *fric;  /* nfric */
+	bl_damping_def damping;
+	double rpm;             /* disk speed */
+	double pitch;           /* blade pitch dtheta, rad */
+	bl_excitation_def exc;
+} bl_model;
+
+/* The reference parameter set of MODEL.md section 7: nblades blades of 5
+ * elements, friction elements with law (31) f_d 0.3, f_s 0.6, d 2, c_r 1e-3,
+ * damping ratio 0.005, rpm 0, no excitation. Free with bl_model_free. */
+bl_model *bl_model_reference(int nblades, int ring, int nel, bl_err *e);
+void bl_model_free(bl_model *m);
+/* Checks every parameter; names the first bad one and the allowed range. */
+int bl_model_check(const bl_model *m, bl_err *e);
+
+/* Assembles the equations of motion at the model's speed. */
+bl_system *bl_assemble(const bl_model *m, bl_err *e);
+
+/* ---- modal analysis (friction off: contacts ignored, springs k_e kept) ---- */
+typedef enum { BL_MODE_BENDING, BL_MODE_TORSION } bl_mode_type;
+typedef struct bl_modes {
+	int n;              /* modes computed */
+	int64_t ndof;
+	double *freq_hz;    /* n, ascending */
+	double *damping;    /* n, modal damping ratio (0 if undamped analysis) */
+	double *shapes;     /* ndof x n, column-major, mass-normalized (real part if gyroscopic) */
+	bl_mode_type *type; /* bending if the v, psi share of kinetic energy > 1/2 */
+	double *bend_share; /* that share */
+} bl_modes;
+
+/* Lowest nmodes of the system without friction. gyroscopic != 0 includes
+ * G (quadratic eigenproblem in first-order form). */
+bl_modes *bl_modal(const bl_system *s, int nmodes, int gyroscopic, bl_err *e);
+void bl_modes_free(bl_modes *m);
+
+/* Campbell table: for each of nrpm speeds, the lowest nmodes frequencies
+ * (Hz) into out[k * nmodes + i]. */
+int bl_campbell(const bl_model *m, const double *rpm, int nrpm, int nmodes, double *out, bl_err *e);
+
+#endif

@@ -1,0 +1,134 @@
+/* bl_system.h: the assembled equations of motion, the contract between the
+ * model builder (bl_model, bl_assemble) and the integrators (bl_integrate).
+ *
+ *   M q'' + (B + G) q' + K q = f(t) + f_fric(q')
+ *
+ * M mass, B viscous damping (alpha M + beta K_s per blade), G gyroscopic
+ * (already multiplied by omega0, skew), K total stiffness (K_s + omega0^2 (K_w
+ * - K_d) + couplings k_e). All n x n, compressed sparse column, symmetric
+ * ones stored in full (both triangles). f(t) acts on listed dofs; f_fric
+ * comes from the contacts.
+ */
+#ifndef BL_SYSTEM_H
+#define BL_SYSTEM_H
+
+#include <stdint.h>
+#include <stddef.h>
+
+/* ---- errors ---- */
+typedef struct bl_err {
+	char msg[512];
+} bl_err;
+/* Formats into e (if e is not NULL) and returns -1, so `return bl_fail(e, ...)`. */
+int bl_fail(bl_err *e, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+
+/* ---- sparse matrices (CSparse conventions, 64-bit indices as KLU's klu_l) ---- */
+typedef struct bl_triplet {
+	int64_t m, n;        /* rows, columns */
+	int64_t nz, nzmax;   /* entries used, allocated */
+	int64_t *i, *j;      /* row, column of each entry */
+	double *x;           /* value; duplicates are summed on compression */
+} bl_triplet;
+
+typedef struct bl_csc {
+	int64_t m, n;        /* rows, columns */
+	int64_t nzmax;
+	int64_t *p;          /* column pointers, n+1 */
+	int64_t *i;          /* row indices, sorted within a column */
+	double *x;
+} bl_csc;
+
+bl_triplet *bl_triplet_new(int64_t m, int64_t n, int64_t nzmax);
+int bl_triplet_add(bl_triplet *t, int64_t i, int64_t j, double x); /* grows; -1 if out of memory */
+void bl_triplet_free(bl_triplet *t);
+bl_csc *bl_csc_from_triplet(const bl_triplet *t); /* sums duplicates, sorts rows */
+bl_csc *bl_csc_copy(const bl_csc *a);
+void bl_csc_free(bl_csc *a);
+/* y += alpha * A x */
+void bl_csc_gaxpy(const bl_csc *a, double alpha, const double *x, double *y);
+/* Value at (i, j), 0 if not stored. */
+double bl_csc_get(const bl_csc *a, int64_t i, int64_t j);
+/* Dense column-major copy (for small eigenproblems and tests only). */
+double *bl_csc_to_dense(const bl_csc *a);
+
+/* ---- friction laws: one interface, more laws without touching integrators ---- */
+/* mu(c): friction force per unit normal force as a function of slip
+ * velocity c, so F_t = N mu(c). Odd in c. */
+typedef struct bl_law bl_law;
+struct bl_law {
+	const char *name;                  /* "paper", "tanh", "coulomb" */
+	double p[8];                       /* parameters, meaning per law */
+	/* returns mu(c); *dmu = d mu / d c (right derivative at a kink) */
+	double (*mu)(const bl_law *law, double c, double *dmu);
+	/* slip velocities where mu is not smooth (e.g. -c_r, +c_r), at most 4 */
+	int nkinks;
+	double kinks[4];
+};
+
+/* ---- contacts ---- */
+/* One contact point X of a friction element on a shroud:
+ *   c = v_s' + arm * phi_s' - v_e'
+ * arm = +r_A for contact A (blade k), -r_B for contact B (blade k+1).
+ * Generalized forces of F_t = N mu(c): -F_t on v_s, -arm F_t on phi_s,
+ * +F_t on v_e (MODEL.md section 5). */
+typedef struct bl_contact {
+	int64_t dof_v;      /* shroud v */
+	int64_t dof_phi;    /* shroud phi */
+	int64_t dof_e;      /* friction element v_e */
+	double arm;
+	double normal;      /* N_X >= 0 */
+	const bl_law *law;  /* shared, owned by the model */
+	int blade;          /* 0-based blade index */
+	int element;        /* 0-based friction element index */
+	char side;          /* 'A' or 'B' */
+} bl_contact;
+
+/* ---- excitation: a force along y on one dof ---- */
+typedef enum {
+	BL_FORCE_HARMONIC,  /* F0 sin(2 pi f t - phase) */
+	BL_FORCE_PULSES,    /* F0 for t in [k T + delay, k T + delay + tau), k >= 0 */
+	BL_FORCE_TABLE      /* linear interpolation in (t, F) samples, 0 outside */
+} bl_force_kind;
+
+typedef struct bl_force {
+	bl_force_kind kind;
+	int64_t dof;
+	int blade;
+	double F0, freq, phase;     /* harmonic */
+	double period, tau, delay;  /* pulses */
+	double t_off;               /* force is 0 for t >= t_off (INFINITY: never) */
+	int ntab;                   /* table */
+	const double *tab_t, *tab_f;/* owned by the model */
+} bl_force;
+
+/* Force value at t. */
+double bl_force_eval(const bl_force *f, double t);
+/* The next time > t at which the force is discontinuous (pulse edge,
+ * switch-off), or INFINITY. The integrator stops and restarts there. */
+double bl_force_next_edge(const bl_force *f, double t);
+
+/* ---- per-blade bookkeeping ---- */
+typedef struct bl_blade_dofs {
+	int64_t first;      /* first global dof of the blade */
+	int nnodes;         /* free nodes (root removed); node k has dofs first+3k+{0,1,2} */
+	int64_t shroud_v, shroud_psi, shroud_phi;
+} bl_blade_dofs;
+
+/* ---- the assembled system ---- */
+typedef struct bl_system {
+	int64_t n;                 /* number of dofs */
+	bl_csc *M, *B, *G, *K;     /* n x n each; G may have no entries at rest */
+	int nblades;
+	bl_blade_dofs *blades;
+	int nelements;             /* friction elements */
+	int64_t *element_dof;      /* v_e dof of each friction element */
+	int ncontacts;
+	bl_contact *contacts;
+	int nforces;
+	bl_force *forces;
+	double omega0;             /* rad/s */
+} bl_system;
+
+void bl_system_free(bl_system *s);
+
+#endif

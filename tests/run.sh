@@ -1,0 +1,97 @@
+#!/bin/sh
+# tests/run.sh: the whole test suite. Run from the top directory (make check).
+# Every check prints "PASS name" or "FAIL name: why"; the last line is the
+# count, "N passed, N failed".
+#   unit tests      build/tests/test_*            (C, one binary per module)
+#   golden tests    tests/golden/NAME.bsh         (stdout, stderr, exit status)
+#   shell tests     tests/sh/*.sh                 (man pages, REPL, scripts)
+# Optional argument: a pattern; only tests whose name contains it run.
+
+top=$(pwd)
+pat=${1:-}
+log=${TMPDIR:-/tmp}/bladesh-tests.$$
+mkdir -p "$log"
+trap 'rm -rf "$log"' EXIT INT TERM
+passed=0
+failed=0
+tmo=${TEST_TIMEOUT:-300}
+
+# count FILE: add its PASS/FAIL lines to the totals and show the failures
+count() {
+	p=$(grep -c '^PASS ' "$1")
+	f=$(grep -c '^FAIL ' "$1")
+	passed=$((passed + p))
+	failed=$((failed + f))
+	grep '^FAIL ' "$1"
+	return 0
+}
+
+want() { [ -z "$pat" ] || case $1 in *"$pat"*) return 0 ;; *) return 1 ;; esac; }
+
+for t in build/tests/test_*; do
+	[ -x "$t" ] || continue
+	name=${t##*/}
+	want "$name" || continue
+	out=$log/$name.out
+	timeout "$tmo" "$t" >"$out" 2>"$log/$name.err"
+	rc=$?
+	count "$out"
+	if [ $rc -ne 0 ] && ! grep -q '^FAIL ' "$out"; then
+		echo "FAIL $name: exit status $rc with no failed check"
+		tail -n 5 "$log/$name.err"
+		failed=$((failed + 1))
+	fi
+	echo "unit $name: $(grep -c '^PASS ' "$out") passed, $(grep -c '^FAIL ' "$out") failed" >&2
+done
+
+# Golden script tests: run in tests/golden so file names in messages are short.
+cd "$top/tests/golden" || exit 1
+for s in *.bsh; do
+	[ -f "$s" ] || continue
+	name=${s%.bsh}
+	want "golden-$name" || continue
+	args=""
+	[ -f "$name.args" ] && args=$(cat "$name.args")
+	if [ -f "$name.stdin" ]; then in=$name.stdin; else in=/dev/null; fi
+	# shellcheck disable=SC2086
+	timeout "$tmo" "$top/bladesh" "$s" $args <"$in" >"$log/g.out" 2>"$log/g.err"
+	rc=$?
+	want_rc=0
+	[ -f "$name.status" ] && want_rc=$(cat "$name.status")
+	why=""
+	[ "$rc" = "$want_rc" ] || why="exit status $rc, want $want_rc"
+	if [ -f "$name.out" ] && ! cmp -s "$log/g.out" "$name.out"; then
+		why="$why${why:+; }stdout differs: $(diff "$name.out" "$log/g.out" | head -n 6 | tr '\n' '|')"
+	fi
+	if [ -f "$name.err" ] && ! cmp -s "$log/g.err" "$name.err"; then
+		why="$why${why:+; }stderr differs: $(diff "$name.err" "$log/g.err" | head -n 6 | tr '\n' '|')"
+	fi
+	if [ -z "$why" ]; then
+		passed=$((passed + 1))
+	else
+		echo "FAIL golden-$name: $why"
+		failed=$((failed + 1))
+	fi
+done
+echo "golden: done" >&2
+cd "$top" || exit 1
+
+for t in tests/sh/*.sh; do
+	[ -f "$t" ] || continue
+	name=${t##*/}
+	name=${name%.sh}
+	want "$name" || continue
+	out=$log/sh-$name.out
+	timeout "$tmo" sh "$t" >"$out" 2>"$log/sh-$name.err"
+	rc=$?
+	count "$out"
+	if [ $rc -ne 0 ] && ! grep -q '^FAIL ' "$out"; then
+		echo "FAIL $name: exit status $rc with no failed check"
+		tail -n 5 "$log/sh-$name.err"
+		failed=$((failed + 1))
+	fi
+	echo "sh $name: $(grep -c '^PASS ' "$out") passed, $(grep -c '^FAIL ' "$out") failed" >&2
+done
+
+echo "$passed passed, $failed failed"
+[ "$failed" -eq 0 ]
