@@ -1,0 +1,52 @@
+/* bl_energy.c: energy bookkeeping. The power balance of the system
+ *   d/dt (1/2 u^T M u + 1/2 q^T K q) = f.u - u^T B u - sum_X F_tX c_X
+ * (G is skew and does no work; u^T f_fric = -sum F_t w^T u = -sum F_t c),
+ * so E_kin + E_pot + D_visc + D_fric - W_exc stays at its initial value. The
+ * three integrals are integrated by the solver as extra states from the rates
+ * computed here.
+ */
+#include "bl_ode.h"
+#include <string.h>
+
+static double quad_form(const bl_csc *A, const double *x)
+{
+	double s = 0.0;
+	if (!A) return 0.0;
+	for (int64_t j = 0; j < A->n; j++) {
+		double col = 0.0;
+		for (int64_t p = A->p[j]; p < A->p[j + 1]; p++)
+			col += A->x[p] * x[A->i[p]];
+		s += col * x[j];
+	}
+	return s;
+}
+
+double bli_kinetic(const bl_ode *ode, const double *u)
+{
+	return 0.5 * quad_form(ode->s->M, u);
+}
+
+double bli_potential(const bl_ode *ode, const double *q)
+{
+	return 0.5 * quad_form(ode->s->K, q);
+}
+
+void bl_ode_power(bl_ode *ode, double t, const double *y, double out[3])
+{
+	const bl_system *s = ode->s;
+	const double *u = y + ode->n;
+	double pw = 0.0, pf = 0.0;
+	for (int k = 0; k < s->nforces; k++) {
+		const bl_force *f = &s->forces[k];
+		double F = ode->use_ref ? bl_force_eval_piece(f, t, ode->t_ref) : bl_force_eval(f, t);
+		pw += F * u[f->dof];
+	}
+	for (int k = 0; k < ode->nc; k++) {
+		const bli_contact *c = &ode->c[k];
+		double v = bli_slip(c, u);
+		pf += c->N * c->law->mu(c->law, v, NULL) * v;
+	}
+	out[0] = pw;
+	out[1] = quad_form(s->B, u);
+	out[2] = pf;
+}

@@ -1,0 +1,143 @@
+/* bl_integrate.h: time integration of the assembled system (bl_system.h)
+ *
+ *   M q'' + (B + G) q' + K q = f(t) + f_fric(q')
+ *
+ * in first-order form y = [q; u], u = q':  q' = u,  M u' = r(t, q, u),
+ *   r = f(t) + f_fric(u) - (B + G) u - K q.
+ * M^{-1} is never formed: every right-hand side solves with M (KLU, factored
+ * once per run), and the Newton systems of BDF are reduced to the sparse
+ *   (M + gamma C' + gamma^2 K) x2 = M b2 - gamma K b1,  x1 = b1 + gamma x2,
+ * C' = B + G + sum_X N_X mu'(c_X) w_X w_X^T (the friction Jacobian, w_X the
+ * slip row of contact X: c_X = w_X^T u).
+ *
+ * Methods: BL_METHOD_BDF (CVODES, variable order BDF, Newton with the analytic
+ * Jacobian) and BL_METHOD_BS23 (ARKODE ERKStep, Bogacki-Shampine 3(2), the
+ * paper's ode23). The run stops and restarts at every force edge and at t_off;
+ * with events on it also restarts where a slip velocity crosses a kink of its
+ * friction law. Outputs come from the solver's interpolant at the requested
+ * times; the caller's callback receives each one and keeps what it wants.
+ *
+ * Contacts: a dof index < 0 in a bl_contact (dof_phi or dof_e) means "no such
+ * dof" (a contact against the ground); bladesh models never use it, tests do.
+ */
+#ifndef BL_INTEGRATE_H
+#define BL_INTEGRATE_H
+
+#include "bl_system.h"
+
+typedef enum { BL_METHOD_BDF = 0, BL_METHOD_BS23 = 1 } bl_method;
+
+typedef enum {
+	BL_RUN_DONE = 0,        /* reached t1 */
+	BL_RUN_INTERRUPTED = 1, /* *interrupt became nonzero; data up to t_end kept */
+	BL_RUN_STOPPED = 2,     /* the output callback returned nonzero */
+	BL_RUN_FAILED = 3       /* solver failure: see the bl_err message, t_fail */
+} bl_run_status;
+
+/* Solver statistics, summed over all restarts. */
+typedef struct bl_stats {
+	long steps;             /* accepted steps */
+	long rhs_evals;         /* right-hand side evaluations */
+	long jac_evals;         /* Jacobian (friction derivative) evaluations (BDF) */
+	long lin_setups;        /* Newton matrix factorizations (BDF) */
+	long err_test_fails;    /* local error test failures */
+	long nonlin_iters;      /* Newton iterations (BDF) */
+	long nonlin_conv_fails; /* Newton convergence failures (BDF) */
+	long root_evals;        /* root function evaluations (events) */
+	long events;            /* kink crossings found (events on) */
+	long restarts;          /* solver re-initializations (edges + events) */
+	long outputs;           /* callback calls */
+	double h_last;          /* last step size */
+} bl_stats;
+
+/* Energy bookkeeping at an output (J). balance closes to 0:
+ *   balance = kin + pot + visc + fric - work - (kin0 + pot0). */
+typedef struct bl_energy {
+	double kin;     /* 1/2 u^T M u */
+	double pot;     /* 1/2 q^T K q */
+	double work;    /* int f(t) . u dt, work of the excitation */
+	double visc;    /* int u^T B u dt, viscous dissipation */
+	double fric;    /* int sum_X F_tX c_X dt, friction dissipation (>= 0) */
+	double e0;      /* kin0 + pot0 */
+	double balance;
+} bl_energy;
+
+/* What the output callback sees besides t, q, q'. Valid during the call only. */
+typedef struct bl_run_info {
+	int64_t n;              /* dofs (length of q and qd) */
+	long index;             /* output number, from 0 */
+	bl_energy energy;
+	bl_stats stats;         /* so far */
+	int ncontacts;
+	const double *slip;     /* slip velocity c_X of each contact (m/s) */
+	const double *ftan;     /* friction force F_tX = N_X mu(c_X) of each contact (N) */
+} bl_run_info;
+
+/* Called at each output time. Return 0 to go on, nonzero to stop the run. */
+typedef int (*bl_output_fn)(void *ctx, double t, const double *q, const double *qd,
+			    const bl_run_info *info);
+
+typedef struct bl_run_opts {
+	bl_method method;
+	double rtol;            /* relative tolerance (default 1e-6) */
+	double atol;            /* absolute tolerance on q (default 1e-10) */
+	double atol_v;          /* absolute tolerance on q' (0: 1000 * atol) */
+	long max_steps;         /* total step limit (0: 100 million) */
+	double hmax;            /* largest step (0: no limit) */
+	double t0, t1;          /* time span, t1 > t0 */
+	const double *tout;     /* ntout output times, ascending, in [t0, t1]; or NULL */
+	int ntout;
+	double dt_out;          /* if tout is NULL: outputs at t0 + k dt_out and t1
+				   (0: at t0 and t1 only) */
+	int events;             /* 1: restart at the kinks of the friction laws */
+	const double *q0, *qd0; /* initial state, n each (NULL: zero) */
+	volatile int *interrupt;/* checked after every step; NULL: none */
+} bl_run_opts;
+
+/* Result of a run, filled also on failure and interruption. */
+typedef struct bl_run_result {
+	bl_run_status status;
+	double t_end;           /* last time integrated and delivered to the callback */
+	bl_stats stats;
+	bl_energy energy;       /* at t_end */
+	double wall_s;          /* wall-clock time of the run */
+	double t_fail;          /* BL_RUN_FAILED: time of the failure */
+	int64_t bad_dof;        /* BL_RUN_FAILED with NaN/Inf: worst state index
+				   (0..n-1 displacement q, n..2n-1 velocity q'), else -1 */
+} bl_run_result;
+
+/* Defaults: BDF, rtol 1e-6, atol 1e-10, events off, t0 = 0, t1 = 1. */
+void bl_run_opts_default(bl_run_opts *o);
+
+/* Integrates s over [t0, t1]. Returns 0 when the run reached t1, was
+ * interrupted or stopped by the callback (res->status tells), -1 on bad input
+ * or solver failure (e names the time and the reason; everything integrated
+ * before it has been delivered to the callback). out may be NULL. */
+int bl_integrate(const bl_system *s, const bl_run_opts *o, bl_output_fn out, void *ctx,
+		 bl_run_result *res, bl_err *e);
+
+const char *bl_method_name(bl_method m);
+
+/* ---- the first-order form, for tests and for other drivers ---- */
+typedef struct bl_ode bl_ode;   /* opaque; bl_ode.h has the inside */
+
+/* Builds the first-order form of s: checks sizes, factors M. */
+bl_ode *bl_ode_new(const bl_system *s, bl_err *e);
+void bl_ode_free(bl_ode *ode);
+/* ydot = f(t, y), y and ydot of length 2n. 0 on success, 1 if y is not finite. */
+int bl_ode_rhs(bl_ode *ode, double t, const double *y, double *ydot);
+/* Jv = J(t, y) v with the analytic Jacobian (friction included). */
+int bl_ode_jac_times(bl_ode *ode, double t, const double *y, const double *v, double *Jv);
+/* Newton system: set up (I - gamma J(y)), then solve (I - gamma J) x = b. */
+int bl_ode_newton_setup(bl_ode *ode, double gamma, const double *y, bl_err *e);
+int bl_ode_newton_solve(bl_ode *ode, const double *b, double *x);
+/* Energy rates at (t, y): out[0] = f.u, out[1] = u^T B u, out[2] = sum F_t c. */
+void bl_ode_power(bl_ode *ode, double t, const double *y, double out[3]);
+
+/* Force value at t of the smooth piece that contains t_ref: on/off state
+ * (pulse, table range, t_off) taken at t_ref, value at t. A solver working on
+ * the piece [a, b] evaluates at t = b with t_ref inside (a, b), so it sees
+ * the left limit at b, never the next piece. */
+double bl_force_eval_piece(const bl_force *f, double t, double t_ref);
+
+#endif

@@ -1,0 +1,85 @@
+/* bl_ode.h: the inside of the first-order form (private to the integrator
+ * files bl_rhs.c, bl_jac.c, bl_linsol.c, bl_energy.c, bl_cvode.c, bl_arkode.c,
+ * bl_integrate.c). */
+#ifndef BL_ODE_H
+#define BL_ODE_H
+
+#include "bl_integrate.h"
+#include <klu.h>
+
+/* One contact X, c_X = sum_k w[k] u[dof[k]] over its (up to 3) dofs. */
+typedef struct bli_contact {
+	int nd;                 /* dofs present (dof index >= 0) */
+	int64_t dof[3];
+	double w[3];            /* 1, arm, -1 */
+	double N;               /* normal force */
+	const bl_law *law;
+} bli_contact;
+
+struct bl_ode {
+	const bl_system *s;
+	int64_t n;
+	/* the mass matrix, factored once */
+	klu_l_common kc;
+	klu_l_symbolic *Msym;
+	klu_l_numeric *Mnum;
+	/* contacts */
+	int nc;
+	bli_contact *c;
+	double *dmu;            /* mu'(c_X) at the last Jacobian evaluation */
+	/* Newton matrix A = M + gamma (B + G + F) + gamma^2 K on a fixed pattern */
+	int64_t *Ap, *Ai;
+	double *Ax;
+	int64_t *mapM, *mapB, *mapG, *mapK; /* entry of each source in Ax */
+	int64_t *mapF;          /* 9 per contact (k*3+l), -1 if absent */
+	klu_l_symbolic *Asym;
+	klu_l_numeric *Anum;
+	double gamma;
+	/* the force piece: on/off state taken at t_ref when use_ref */
+	int use_ref;
+	double t_ref;
+	/* work */
+	double *r, *wk;
+	/* counters and failure record */
+	long nrhs, njac, nsetup;
+	double bad_t;
+	int64_t bad_idx;        /* first non-finite state index seen by the RHS, -1 */
+};
+
+/* y += alpha A x (A in CSC) */
+static inline void bli_spmv(const bl_csc *A, double alpha, const double *x, double *y)
+{
+	if (!A)
+		return;
+	for (int64_t j = 0; j < A->n; j++) {
+		double xj = alpha * x[j];
+		if (xj == 0.0)
+			continue;
+		for (int64_t p = A->p[j]; p < A->p[j + 1]; p++)
+			y[A->i[p]] += A->x[p] * xj;
+	}
+}
+
+/* slip velocity of contact X from the velocities u */
+static inline double bli_slip(const bli_contact *c, const double *u)
+{
+	double v = 0.0;
+	for (int k = 0; k < c->nd; k++)
+		v += c->w[k] * u[c->dof[k]];
+	return v;
+}
+
+int bli_fail(bl_err *e, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+/* sum of f(t) over the forces into r (adds) */
+void bli_force_add(bl_ode *ode, double t, double *r);
+/* Newton matrix: friction derivatives at y, numeric assembly + factorization */
+void bli_jac_eval(bl_ode *ode, const double *y);
+int bli_newton_factor(bl_ode *ode, double gamma, bl_err *e);
+/* pattern of the Newton matrix (bl_jac.c), built once by bl_ode_new */
+int bli_newton_pattern(bl_ode *ode, bl_err *e);
+void bli_newton_free(bl_ode *ode);
+/* energies */
+double bli_kinetic(const bl_ode *ode, const double *u);
+double bli_potential(const bl_ode *ode, const double *q);
+
+#endif

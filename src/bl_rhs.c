@@ -1,0 +1,187 @@
+/* bl_rhs.c: the first-order form y = [q; u] of the system and its
+ * right-hand side,
+ *   q' = u,
+ *   u' = M^{-1} r,  r = f(t) + f_fric(u) - (B + G) u - K q,
+ * with f_fric = -sum_X N_X mu(c_X) w_X (MODEL.md section 5: -F_t on v_s,
+ * -arm F_t on phi_s, +F_t on v_e). M is factored once by KLU.
+ */
+#include "bl_ode.h"
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+int bli_fail(bl_err *e, const char *fmt, ...)
+{
+	if (e) {
+		va_list ap;
+		va_start(ap, fmt);
+		vsnprintf(e->msg, sizeof e->msg, fmt, ap);
+		va_end(ap);
+	}
+	return -1;
+}
+
+static int check_matrix(const bl_csc *A, int64_t n, const char *name, int optional, bl_err *e)
+{
+	if (!A)
+		return optional ? 0 : bli_fail(e, "system: matrix %s is missing", name);
+	if (A->m != n || A->n != n)
+		return bli_fail(e, "system: matrix %s is %lldx%lld, want %lldx%lld", name,
+				(long long)A->m, (long long)A->n, (long long)n, (long long)n);
+	if (!A->p || (A->p[n] > 0 && (!A->i || !A->x)))
+		return bli_fail(e, "system: matrix %s has no storage", name);
+	return 0;
+}
+
+static int setup_contacts(bl_ode *ode, bl_err *e)
+{
+	const bl_system *s = ode->s;
+	ode->nc = s->ncontacts;
+	if (ode->nc == 0)
+		return 0;
+	ode->c = calloc((size_t)ode->nc, sizeof *ode->c);
+	ode->dmu = calloc((size_t)ode->nc, sizeof *ode->dmu);
+	if (!ode->c || !ode->dmu)
+		return bli_fail(e, "out of memory (contacts)");
+	for (int k = 0; k < ode->nc; k++) {
+		const bl_contact *ct = &s->contacts[k];
+		bli_contact *c = &ode->c[k];
+		int64_t dof[3] = { ct->dof_v, ct->dof_phi, ct->dof_e };
+		double w[3] = { 1.0, ct->arm, -1.0 };
+		if (!ct->law || !ct->law->mu)
+			return bli_fail(e, "contact %d: no friction law", k);
+		if (!(ct->normal >= 0) || !isfinite(ct->normal))
+			return bli_fail(e, "contact %d: normal force %g must be finite and >= 0", k, ct->normal);
+		for (int l = 0; l < 3; l++) {
+			if (dof[l] >= s->n)
+				return bli_fail(e, "contact %d: dof %lld out of range (n = %lld)", k,
+						(long long)dof[l], (long long)s->n);
+			if (dof[l] < 0)
+				continue;
+			c->dof[c->nd] = dof[l];
+			c->w[c->nd] = w[l];
+			c->nd++;
+		}
+		c->N = ct->normal;
+		c->law = ct->law;
+	}
+	return 0;
+}
+
+static int factor_mass(bl_ode *ode, bl_err *e)
+{
+	const bl_csc *M = ode->s->M;
+	klu_l_defaults(&ode->kc);
+	ode->Msym = klu_l_analyze(ode->n, M->p, M->i, &ode->kc);
+	if (!ode->Msym)
+		return bli_fail(e, "KLU: analysis of the mass matrix failed (status %ld)", (long)ode->kc.status);
+	ode->Mnum = klu_l_factor(M->p, M->i, M->x, ode->Msym, &ode->kc);
+	if (!ode->Mnum || ode->kc.status != KLU_OK)
+		return bli_fail(e, "KLU: the mass matrix is singular (status %ld): every dof needs mass",
+				(long)ode->kc.status);
+	return 0;
+}
+
+bl_ode *bl_ode_new(const bl_system *s, bl_err *e)
+{
+	if (!s || s->n <= 0) {
+		bli_fail(e, "system: empty (no dofs)");
+		return NULL;
+	}
+	int64_t n = s->n;
+	if (check_matrix(s->M, n, "M", 0, e) || check_matrix(s->K, n, "K", 0, e) ||
+	    check_matrix(s->B, n, "B", 1, e) || check_matrix(s->G, n, "G", 1, e))
+		return NULL;
+	for (int k = 0; k < s->nforces; k++)
+		if (s->forces[k].dof < 0 || s->forces[k].dof >= n) {
+			bli_fail(e, "force %d: dof %lld out of range (n = %lld)", k,
+				 (long long)s->forces[k].dof, (long long)n);
+			return NULL;
+		}
+	bl_ode *ode = calloc(1, sizeof *ode);
+	if (!ode) {
+		bli_fail(e, "out of memory");
+		return NULL;
+	}
+	ode->s = s;
+	ode->n = n;
+	ode->bad_idx = -1;
+	ode->r = malloc((size_t)(2 * n) * sizeof(double));
+	ode->wk = malloc((size_t)(2 * n) * sizeof(double));
+	if (!ode->r || !ode->wk) {
+		bli_fail(e, "out of memory");
+		bl_ode_free(ode);
+		return NULL;
+	}
+	if (setup_contacts(ode, e) || factor_mass(ode, e) || bli_newton_pattern(ode, e)) {
+		bl_ode_free(ode);
+		return NULL;
+	}
+	return ode;
+}
+
+void bl_ode_free(bl_ode *ode)
+{
+	if (!ode)
+		return;
+	bli_newton_free(ode);
+	if (ode->Mnum) klu_l_free_numeric(&ode->Mnum, &ode->kc);
+	if (ode->Msym) klu_l_free_symbolic(&ode->Msym, &ode->kc);
+	free(ode->c);
+	free(ode->dmu);
+	free(ode->r);
+	free(ode->wk);
+	free(ode);
+}
+
+void bli_force_add(bl_ode *ode, double t, double *r)
+{
+	const bl_system *s = ode->s;
+	for (int k = 0; k < s->nforces; k++) {
+		const bl_force *f = &s->forces[k];
+		r[f->dof] += ode->use_ref ? bl_force_eval_piece(f, t, ode->t_ref) : bl_force_eval(f, t);
+	}
+}
+
+/* Record the first non-finite entry of y; returns 1 if there is one. */
+static int check_finite(bl_ode *ode, double t, const double *y)
+{
+	for (int64_t k = 0; k < 2 * ode->n; k++)
+		if (!isfinite(y[k])) {
+			if (ode->bad_idx < 0) {
+				ode->bad_idx = k;
+				ode->bad_t = t;
+			}
+			return 1;
+		}
+	return 0;
+}
+
+int bl_ode_rhs(bl_ode *ode, double t, const double *y, double *ydot)
+{
+	const bl_system *s = ode->s;
+	int64_t n = ode->n;
+	const double *q = y, *u = y + n;
+	double *r = ode->r;
+	ode->nrhs++;
+	if (check_finite(ode, t, y))
+		return 1;
+	memset(r, 0, (size_t)n * sizeof(double));
+	bli_force_add(ode, t, r);
+	for (int k = 0; k < ode->nc; k++) {
+		const bli_contact *c = &ode->c[k];
+		double F = c->N * c->law->mu(c->law, bli_slip(c, u), NULL);
+		for (int l = 0; l < c->nd; l++)
+			r[c->dof[l]] -= c->w[l] * F;
+	}
+	bli_spmv(s->B, -1.0, u, r);
+	bli_spmv(s->G, -1.0, u, r);
+	bli_spmv(s->K, -1.0, q, r);
+	if (klu_l_solve(ode->Msym, ode->Mnum, n, 1, r, &ode->kc) != 1)
+		return -1;
+	memcpy(ydot, u, (size_t)n * sizeof(double));
+	memcpy(ydot + n, r, (size_t)n * sizeof(double));
+	return 0;
+}
