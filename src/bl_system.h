@@ -114,7 +114,13 @@ typedef struct bl_blade_dofs {
 	int64_t shroud_v, shroud_psi, shroud_phi;
 } bl_blade_dofs;
 
-/* ---- the assembled system ---- */
+/* ---- the assembled system ----
+ * Dof ordering (narrow band, the paper's q = [q_1, v_e, q_2] generalized):
+ *   blade 1 (3 nel dofs: node 1 v psi phi, node 2 ..., node nel = shroud),
+ *   v_e of element 1, blade 2, v_e of element 2, ..., blade N,
+ *   and for a ring v_e of element N (between blade N and blade 1) last.
+ * Element k (0-based) follows blade k; blades[].first and element_dof[]
+ * give the positions. */
 typedef struct bl_system {
 	int64_t n;                 /* number of dofs */
 	bl_csc *M, *B, *G, *K;     /* n x n each; G may have no entries at rest */
@@ -127,6 +133,14 @@ typedef struct bl_system {
 	int nforces;
 	bl_force *forces;
 	double omega0;             /* rad/s */
+	/* Owned by the system, so it outlives the model it was built from:
+	 * contacts[].law points into laws (one per friction element), and
+	 * forces[].tab_t, tab_f into tabs. */
+	bl_law *laws;
+	double *tabs;
+	/* Damping coefficients of each blade, B_B = alpha M_B + beta K_s,B
+	 * (nblades each). */
+	double *alpha, *beta;
 } bl_system;
 
 void bl_system_free(bl_system *s);
