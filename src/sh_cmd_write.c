@@ -1,0 +1,70 @@
+/* sh_cmd_write.c: the `write` command (text to a file, keeping stdout for
+ * data that goes down a pipe). */
+#include "sh_commands.h"
+
+#include <errno.h>
+#include <stdio.h>
+#include <string.h>
+
+static const lfi_keyspec write_specs[] = {
+	{ "file", LFI_KEY_STRING, 1, NULL, "path of the file to write" },
+	{ "append", LFI_KEY_BOOL, 0, NULL, "add to the end of the file" },
+	{ "newline", LFI_KEY_BOOL, 0, NULL, "end the text with a newline" },
+	{ NULL, 0, 0, NULL, NULL }
+};
+
+/* Writes the positional words of k to f; returns 0 or -1 (errno set). */
+static int put_words(FILE *f, const lfi_keys *k, int newline)
+{
+	int n = lfi_keys_npos(k);
+	for (int i = 0; i < n; i++) {
+		if (i > 0 && fputc(' ', f) == EOF)
+			return -1;
+		if (fputs(lfi_keys_pos(k, i), f) == EOF)
+			return -1;
+	}
+	if (newline && fputc('\n', f) == EOF)
+		return -1;
+	return 0;
+}
+
+static lfi_status write_file(lfi_interp *in, lfi_keys *k, const char *path,
+			     int append, int newline)
+{
+	FILE *f = fopen(path, append ? "a" : "w");
+	if (!f) {
+		lfi_keys_error(in, k, "file", "cannot open \"%s\": %s", path, strerror(errno));
+		return LFI_ERROR;
+	}
+	int rc = put_words(f, k, newline);
+	int err = errno;
+	if (fclose(f) != 0 && rc == 0) {
+		rc = -1;
+		err = errno;
+	}
+	if (rc != 0) {
+		lfi_keys_error(in, k, "file", "cannot write \"%s\": %s", path, strerror(err));
+		return LFI_ERROR;
+	}
+	lfi_set_result(in, "");
+	return LFI_OK;
+}
+
+lfi_status sh_cmd_write(lfi_interp *in, int argc, char **argv, void *client)
+{
+	(void)client;
+	lfi_keys *k = lfi_keys_parse(in, argc, argv, 1, write_specs, 0, 1 << 20);
+	if (!k)
+		return LFI_ERROR;
+	const char *path = NULL;
+	int append = 0, newline = 1;
+	lfi_status st = lfi_keys_string(in, k, "file", NULL, &path);
+	if (st == LFI_OK)
+		st = lfi_keys_bool(in, k, "append", 0, &append);
+	if (st == LFI_OK)
+		st = lfi_keys_bool(in, k, "newline", 1, &newline);
+	if (st == LFI_OK)
+		st = write_file(in, k, path, append, newline);
+	lfi_keys_free(k);
+	return st;
+}

@@ -1,0 +1,93 @@
+/* sh_help.c: `help` and `help CMD` as text. */
+#include "sh_help.h"
+#include "sh_text.h"
+
+#include <stdio.h>
+#include <string.h>
+
+const char *sh_synopsis_args(const lfi_cmddef *def)
+{
+	const char *s = def->synopsis ? def->synopsis : "";
+	size_t n = strlen(def->name);
+	if (strncmp(s, def->name, n) == 0 && (s[n] == ' ' || s[n] == '\0')) {
+		s += n;
+		while (*s == ' ')
+			s++;
+	}
+	return s;
+}
+
+typedef struct list_state {
+	sh_buf *b;
+	int width;  /* of the name column */
+	int failed;
+} list_state;
+
+static void measure(const lfi_cmddef *def, void *ctx)
+{
+	list_state *st = ctx;
+	int n = (int)strlen(def->name);
+	if (n > st->width)
+		st->width = n;
+}
+
+static void list_one(const lfi_cmddef *def, void *ctx)
+{
+	list_state *st = ctx;
+	const char *args = sh_synopsis_args(def);
+	int n = (int)strlen(def->name);
+	if (sh_buf_puts(st->b, def->name) != 0)
+		st->failed = 1;
+	if (*args) {
+		for (int i = n; i < st->width + 2; i++)
+			if (sh_buf_putc(st->b, ' ') != 0)
+				st->failed = 1;
+		if (sh_buf_puts(st->b, args) != 0)
+			st->failed = 1;
+	}
+	if (sh_buf_putc(st->b, '\n') != 0)
+		st->failed = 1;
+}
+
+int sh_help_list(lfi_interp *in, sh_buf *b)
+{
+	list_state st = { b, 0, 0 };
+	lfi_foreach_command(in, measure, &st);
+	lfi_foreach_command(in, list_one, &st);
+	return st.failed ? -1 : 0;
+}
+
+static int literal_line(const char *s, size_t n, void *ctx)
+{
+	sh_buf *b = ctx;
+	while (n > 0 && (s[n - 1] == ' ' || s[n - 1] == '\t' || s[n - 1] == '\r'))
+		n--;
+	if (sh_buf_append(b, s, n) != 0)
+		return -1;
+	return sh_buf_putc(b, '\n');
+}
+
+int sh_help_command(const lfi_cmddef *def, sh_buf *b)
+{
+	if (sh_buf_puts(b, def->synopsis ? def->synopsis : def->name) != 0 ||
+	    sh_buf_putc(b, '\n') != 0)
+		return -1;
+	const char *pos = def->help;
+	sh_para p;
+	while (sh_text_next(&pos, &p)) {
+		if (sh_buf_putc(b, '\n') != 0)
+			return -1;
+		int rc = p.literal ? sh_text_lines(p.text, p.len, literal_line, b)
+				   : sh_text_fill(b, p.text, p.len, SH_HELP_WIDTH);
+		if (rc != 0)
+			return -1;
+	}
+	return 0;
+}
+
+int sh_write_stdout(const sh_buf *b)
+{
+	if (b->len && fwrite(b->data, 1, b->len, stdout) != b->len)
+		return -1;
+	return fflush(stdout) == 0 ? 0 : -1;
+}

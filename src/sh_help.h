@@ -1,0 +1,26 @@
+/* sh_help.h: the text forms of help (listing and one command). */
+#ifndef SH_HELP_H
+#define SH_HELP_H
+
+#include "lfi.h"
+#include "sh_buf.h"
+
+/* Column width of help text. */
+#define SH_HELP_WIDTH 76
+
+/* The part of def's synopsis after the command name ("" if none). */
+const char *sh_synopsis_args(const lfi_cmddef *def);
+
+/* Appends the list of all commands, names aligned, one per line. */
+int sh_help_list(lfi_interp *in, sh_buf *b);
+/* Appends the synopsis and the help text of one command. */
+int sh_help_command(const lfi_cmddef *def, sh_buf *b);
+
+/* Appends "; did you mean "a" or "b"?" when some command names are close to
+ * name; nothing otherwise. */
+int sh_suggest(lfi_interp *in, const char *name, sh_buf *b);
+
+/* Writes b to stdout; returns 0, or -1 with errno set. */
+int sh_write_stdout(const sh_buf *b);
+
+#endif
