@@ -1,0 +1,226 @@
+/* bl_cvode.c: CVODES BDF stepper with an analytic Newton matrix.
+ *
+ * CVLS sees a custom SUNMatrix and a custom direct SUNLinearSolver. The linear
+ * system function (CVodeSetLinSysFn) re-evaluates the friction derivatives
+ * mu'(c_X) when CVLS asks for a fresh Jacobian (jok false) and records gamma;
+ * the solver setup assembles A = M + gamma C' + gamma^2 K on its fixed pattern
+ * and refactors it with KLU; the solve returns the solution of
+ * (I - gamma J) x = b by the reduction in bl_jac.c. CVODES applies its own
+ * gamma-ratio scaling of the solution between setups. The integrals of the
+ * energy balance are CVODES quadratures, excluded from the error test.
+ */
+#include "bl_step.h"
+#include <cvodes/cvodes.h>
+#include <nvector/nvector_serial.h>
+#include <stdlib.h>
+#include <string.h>
+
+static int cv_rhs(sunrealtype t, N_Vector y, N_Vector ydot, void *ud)
+{
+	bli_run *r = ud;
+	return bl_ode_rhs(r->ode, t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
+}
+
+static int cv_quad(sunrealtype t, N_Vector y, N_Vector qdot, void *ud)
+{
+	bli_run *r = ud;
+	bl_ode_power(r->ode, t, N_VGetArrayPointer(y), N_VGetArrayPointer(qdot));
+	return 0;
+}
+
+static int cv_root(sunrealtype t, N_Vector y, sunrealtype *g, void *ud)
+{
+	bli_run *r = ud;
+	(void)t;
+	bli_roots(r, N_VGetArrayPointer(y) + r->n, g);
+	return 0;
+}
+
+static int cv_linsys(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix A, sunbooleantype jok,
+		     sunbooleantype *jcur, sunrealtype gamma, void *ud, N_Vector t1, N_Vector t2,
+		     N_Vector t3)
+{
+	bli_run *r = ud;
+	(void)t; (void)fy; (void)A; (void)t1; (void)t2; (void)t3;
+	if (!jok) {
+		bli_jac_eval(r->ode, N_VGetArrayPointer(y));
+		*jcur = SUNTRUE;
+	} else {
+		*jcur = SUNFALSE;
+	}
+	r->ode->gamma = gamma;
+	return 0;
+}
+
+/* ---- the custom matrix: a handle only; its content is the bl_ode ---- */
+static SUNMatrix_ID mat_id(SUNMatrix A) { (void)A; return SUNMATRIX_CUSTOM; }
+static void mat_destroy(SUNMatrix A) { A->content = NULL; SUNMatFreeEmpty(A); }
+
+/* ---- the custom direct linear solver ---- */
+static SUNLinearSolver_Type ls_type(SUNLinearSolver S) { (void)S; return SUNLINEARSOLVER_DIRECT; }
+static SUNLinearSolver_ID ls_id(SUNLinearSolver S) { (void)S; return SUNLINEARSOLVER_CUSTOM; }
+static int ls_init(SUNLinearSolver S) { (void)S; return SUNLS_SUCCESS; }
+static int ls_setup(SUNLinearSolver S, SUNMatrix A)
+{
+	bl_ode *ode = S->content;
+	(void)A;
+	/* a failed factorization is recoverable: CVODES retries with a smaller step */
+	return bli_newton_factor(ode, ode->gamma, NULL) ? SUNLS_LUFACT_FAIL : SUNLS_SUCCESS;
+}
+static int ls_solve(SUNLinearSolver S, SUNMatrix A, N_Vector x, N_Vector b, sunrealtype tol)
+{
+	(void)A; (void)tol;
+	return bl_ode_newton_solve(S->content, N_VGetArrayPointer(b), N_VGetArrayPointer(x))
+		? SUNLS_PACKAGE_FAIL_REC : SUNLS_SUCCESS;
+}
+static sunindextype ls_lastflag(SUNLinearSolver S) { (void)S; return 0; }
+static int ls_free(SUNLinearSolver S) { S->content = NULL; SUNLinSolFreeEmpty(S); return 0; }
+
+static const char *cv_flag_name(long f) { return CVodeGetReturnFlagName(f); }
+
+#define CV_TRY(call, what) do { int f_ = (call); if (f_ < 0) return bli_sun_fail(e, what, f_, cv_flag_name); } while (0)
+
+static int cv_tolerances(bli_run *r, bl_err *e)
+{
+	N_Vector av = r->ytmp;
+	double *a = N_VGetArrayPointer(av);
+	for (int64_t k = 0; k < r->n; k++) {
+		a[k] = r->o->atol;
+		a[r->n + k] = r->atol_v;
+	}
+	CV_TRY(CVodeSVtolerances(r->mem, r->o->rtol, av), "CVodeSVtolerances");
+	return 0;
+}
+
+static int cv_linear_solver(bli_run *r, bl_err *e)
+{
+	r->A = SUNMatNewEmpty(r->ctx);
+	r->LS = SUNLinSolNewEmpty(r->ctx);
+	if (!r->A || !r->LS)
+		return bli_fail(e, "out of memory (CVODES linear solver)");
+	r->A->content = r->ode;
+	r->A->ops->getid = mat_id;
+	r->A->ops->destroy = mat_destroy;
+	r->LS->content = r->ode;
+	r->LS->ops->gettype = ls_type;
+	r->LS->ops->getid = ls_id;
+	r->LS->ops->initialize = ls_init;
+	r->LS->ops->setup = ls_setup;
+	r->LS->ops->solve = ls_solve;
+	r->LS->ops->lastflag = ls_lastflag;
+	r->LS->ops->free = ls_free;
+	CV_TRY(CVodeSetLinearSolver(r->mem, r->LS, r->A), "CVodeSetLinearSolver");
+	CV_TRY(CVodeSetLinSysFn(r->mem, cv_linsys), "CVodeSetLinSysFn");
+	return 0;
+}
+
+static int cv_create(bli_run *r, double t0, const double *y0, bl_err *e)
+{
+	int64_t n2 = 2 * r->n;
+	r->y = N_VNew_Serial(n2, r->ctx);
+	r->ytmp = N_VNew_Serial(n2, r->ctx);
+	r->yq = N_VNew_Serial(3, r->ctx);
+	if (!r->y || !r->ytmp || !r->yq)
+		return bli_fail(e, "out of memory (CVODES vectors)");
+	memcpy(N_VGetArrayPointer(r->y), y0, (size_t)n2 * sizeof(double));
+	N_VConst(0.0, r->yq);
+	r->mem = CVodeCreate(CV_BDF, r->ctx);
+	if (!r->mem)
+		return bli_fail(e, "CVodeCreate failed");
+	CV_TRY(CVodeInit(r->mem, cv_rhs, t0, r->y), "CVodeInit");
+	CV_TRY(CVodeSetUserData(r->mem, r), "CVodeSetUserData");
+	if (cv_tolerances(r, e))
+		return -1;
+	CV_TRY(CVodeSetMaxNumSteps(r->mem, 100000), "CVodeSetMaxNumSteps");
+	if (r->o->hmax > 0)
+		CV_TRY(CVodeSetMaxStep(r->mem, r->o->hmax), "CVodeSetMaxStep");
+	if (cv_linear_solver(r, e))
+		return -1;
+	CV_TRY(CVodeQuadInit(r->mem, cv_quad, r->yq), "CVodeQuadInit");
+	CV_TRY(CVodeSetQuadErrCon(r->mem, SUNFALSE), "CVodeSetQuadErrCon");
+	if (r->nroots > 0)
+		CV_TRY(CVodeRootInit(r->mem, r->nroots, cv_root), "CVodeRootInit");
+	return 0;
+}
+
+static int cv_reinit(bli_run *r, double t, const double *y, const double *quad, bl_err *e)
+{
+	memcpy(N_VGetArrayPointer(r->y), y, (size_t)(2 * r->n) * sizeof(double));
+	memcpy(N_VGetArrayPointer(r->yq), quad, 3 * sizeof(double));
+	CV_TRY(CVodeReInit(r->mem, t, r->y), "CVodeReInit");
+	CV_TRY(CVodeQuadReInit(r->mem, r->yq), "CVodeQuadReInit");
+	return 0;
+}
+
+static int cv_set_stop(bli_run *r, double tstop, bl_err *e)
+{
+	CV_TRY(CVodeSetStopTime(r->mem, tstop), "CVodeSetStopTime");
+	return 0;
+}
+
+static int cv_step(bli_run *r, double *t, bl_err *e)
+{
+	int f = CVode(r->mem, r->o->t1 + 1.0, r->y, t, CV_ONE_STEP);
+	if (f == CV_ROOT_RETURN) return BLI_STEP_ROOT;
+	if (f == CV_TSTOP_RETURN) return BLI_STEP_TSTOP;
+	if (f >= 0) return BLI_STEP_OK;
+	CVodeGetCurrentTime(r->mem, t);
+	return bli_sun_fail(e, "CVODES BDF step", f, cv_flag_name);
+}
+
+static int cv_dky(bli_run *r, double t, double *y, double *quad)
+{
+	N_Vector v = r->ytmp;
+	if (CVodeGetDky(r->mem, t, 0, v) < 0)
+		return -1;
+	memcpy(y, N_VGetArrayPointer(v), (size_t)(2 * r->n) * sizeof(double));
+	if (CVodeGetQuadDky(r->mem, t, 0, r->yq) < 0)
+		return -1;
+	memcpy(quad, N_VGetArrayPointer(r->yq), 3 * sizeof(double));
+	return 0;
+}
+
+static void cv_stats(bli_run *r, bl_stats *s)
+{
+	long v;
+	if (CVodeGetNumSteps(r->mem, &v) == CV_SUCCESS) s->steps += v;
+	if (CVodeGetNumErrTestFails(r->mem, &v) == CV_SUCCESS) s->err_test_fails += v;
+	if (CVodeGetNumNonlinSolvIters(r->mem, &v) == CV_SUCCESS) s->nonlin_iters += v;
+	if (CVodeGetNumNonlinSolvConvFails(r->mem, &v) == CV_SUCCESS) s->nonlin_conv_fails += v;
+	if (r->nroots > 0 && CVodeGetNumGEvals(r->mem, &v) == CV_SUCCESS) s->root_evals += v;
+	double h;
+	if (CVodeGetLastStep(r->mem, &h) == CV_SUCCESS && h != 0) s->h_last = h;
+}
+
+static int64_t cv_worst(bli_run *r)
+{
+	N_Vector ele = N_VClone(r->y), ew = N_VClone(r->y);
+	int64_t k = -1;
+	if (ele && ew && CVodeGetEstLocalErrors(r->mem, ele) == CV_SUCCESS &&
+	    CVodeGetErrWeights(r->mem, ew) == CV_SUCCESS) {
+		double *a = N_VGetArrayPointer(ele), *w = N_VGetArrayPointer(ew), best = -1;
+		for (int64_t i = 0; i < 2 * r->n; i++) {
+			double v = a[i] * w[i];
+			if (v < 0) v = -v;
+			if (v > best) { best = v; k = i; }
+		}
+	}
+	if (ele) N_VDestroy(ele);
+	if (ew) N_VDestroy(ew);
+	return k;
+}
+
+static void cv_destroy(bli_run *r)
+{
+	if (r->mem) CVodeFree(&r->mem);
+	if (r->LS) SUNLinSolFree(r->LS);
+	if (r->A) SUNMatDestroy(r->A);
+	if (r->y) N_VDestroy(r->y);
+	if (r->ytmp) N_VDestroy(r->ytmp);
+	if (r->yq) N_VDestroy(r->yq);
+	r->mem = NULL; r->LS = NULL; r->A = NULL; r->y = r->ytmp = r->yq = NULL;
+}
+
+const bli_stepper bli_cvode_stepper = {
+	"BDF", cv_create, cv_reinit, cv_set_stop, cv_step, cv_dky, cv_stats, cv_worst, cv_destroy
+};

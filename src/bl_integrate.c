@@ -1,0 +1,399 @@
+/* bl_integrate.c: the run driver common to both methods.
+ *
+ * The span [t0, t1] is cut at every force edge (bl_force_next_edge over all
+ * forces, t_off included) into smooth pieces; the stepper is (re)started at
+ * the start of each piece with a stop time at its end, so no edge is ever
+ * stepped over. Within a piece the force's on/off state is that of the piece
+ * (bl_force_eval_piece), so the last stage at the piece's end sees the left
+ * limit. With events on, the stepper also restarts at each root
+ * c_X = kink of the law. The stepper advances one step at a time; every
+ * output time passed by a step is served from the stepper's interpolant, so
+ * outputs never shorten the steps. The interrupt flag is polled after each
+ * step; failures keep what was delivered and name the time and the worst dof.
+ */
+#include "bl_step.h"
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <sundials/sundials_context.h>
+
+void bl_run_opts_default(bl_run_opts *o)
+{
+	memset(o, 0, sizeof *o);
+	o->method = BL_METHOD_BDF;
+	o->rtol = 1e-6;
+	o->atol = 1e-10;
+	o->t0 = 0.0;
+	o->t1 = 1.0;
+}
+
+const char *bl_method_name(bl_method m)
+{
+	return m == BL_METHOD_BS23 ? "bs23" : "bdf";
+}
+
+int bli_sun_fail(bl_err *e, const char *what, int flag, const char *(*name)(long))
+{
+	char *s = name ? (char *)name(flag) : NULL;
+	bli_fail(e, "%s failed: %s (flag %d)", what, s ? s : "?", flag);
+	free(s);    /* the SUNDIALS flag names are malloc'ed */
+	return -1;
+}
+
+void bli_roots(const bli_run *r, const double *u, double *g)
+{
+	for (int k = 0; k < r->nroots; k++)
+		g[k] = bli_slip(&r->ode->c[r->rc[k]], u) - r->rv[k];
+}
+
+static double now_s(void)
+{
+	struct timespec ts;
+	clock_gettime(CLOCK_MONOTONIC, &ts);
+	return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+static double tiny_at(double t)
+{
+	return 1e-12 * (fabs(t) > 1.0 ? fabs(t) : 1.0);
+}
+
+/* the next force edge after t, at least a rounding distance away */
+static double next_edge(const bl_system *s, double t)
+{
+	double best = INFINITY;
+	for (int k = 0; k < s->nforces; k++) {
+		double tt = t, te;
+		while ((te = bl_force_next_edge(&s->forces[k], tt)) <= t + tiny_at(t))
+			tt = te;
+		if (te < best)
+			best = te;
+	}
+	return best;
+}
+
+/* ---- output times ---- */
+typedef struct {
+	const bl_run_opts *o;
+	long k;         /* next output index */
+	long nmax;      /* grid: number of grid points */
+	int final_t1;   /* grid: t1 is an extra last point */
+} out_iter;
+
+static void out_init(out_iter *it, const bl_run_opts *o)
+{
+	memset(it, 0, sizeof *it);
+	it->o = o;
+	if (!o->tout && o->dt_out > 0) {
+		double m = (o->t1 - o->t0) / o->dt_out;
+		it->nmax = (long)floor(m * (1 + 1e-12) + 1e-9) + 1;
+		double last = o->t0 + (it->nmax - 1) * o->dt_out;
+		it->final_t1 = last < o->t1 - tiny_at(o->t1);
+	}
+}
+
+/* the k-th output time, or INFINITY past the last */
+static double out_time(const out_iter *it)
+{
+	const bl_run_opts *o = it->o;
+	if (o->tout)
+		return it->k < o->ntout ? o->tout[it->k] : INFINITY;
+	if (o->dt_out > 0) {
+		if (it->k < it->nmax) {
+			double t = o->t0 + it->k * o->dt_out;
+			return t > o->t1 ? o->t1 : t;
+		}
+		return (it->final_t1 && it->k == it->nmax) ? o->t1 : INFINITY;
+	}
+	return it->k == 0 ? o->t0 : it->k == 1 ? o->t1 : INFINITY;
+}
+
+/* ---- one run ---- */
+typedef struct {
+	bli_run r;
+	const bli_stepper *st;
+	out_iter it;
+	bl_output_fn out;
+	void *ctx;
+	double *yo, *slip, *ftan;   /* output buffers */
+	double e0;
+	bl_stats acc;               /* counters of the steppers before the last restart */
+	bl_run_result *res;
+} drv;
+
+static void fill_stats(drv *d, bl_stats *s)
+{
+	*s = d->acc;
+	d->st->stats(&d->r, s);
+	s->rhs_evals = d->r.ode->nrhs;
+	s->jac_evals = d->r.ode->njac;
+	s->lin_setups = d->r.ode->nsetup;
+	s->events = d->r.nevents;
+}
+
+static void energy_at(drv *d, const double *y, const double *quad, bl_energy *en)
+{
+	bl_ode *ode = d->r.ode;
+	en->kin = bli_kinetic(ode, y + ode->n);
+	en->pot = bli_potential(ode, y);
+	en->work = quad[0];
+	en->visc = quad[1];
+	en->fric = quad[2];
+	en->e0 = d->e0;
+	en->balance = en->kin + en->pot + en->visc + en->fric - en->work - d->e0;
+}
+
+/* hands (t, y) to the callback; returns 1 if the callback asks to stop */
+static int deliver(drv *d, double t, const double *y, const double *quad)
+{
+	bl_ode *ode = d->r.ode;
+	bl_run_info info;
+	memset(&info, 0, sizeof info);
+	info.n = ode->n;
+	info.index = d->it.k;
+	energy_at(d, y, quad, &info.energy);
+	d->res->energy = info.energy;
+	for (int k = 0; k < ode->nc; k++) {
+		const bli_contact *c = &ode->c[k];
+		d->slip[k] = bli_slip(c, y + ode->n);
+		d->ftan[k] = c->N * c->law->mu(c->law, d->slip[k], NULL);
+	}
+	info.ncontacts = ode->nc;
+	info.slip = d->slip;
+	info.ftan = d->ftan;
+	d->acc.outputs++;
+	fill_stats(d, &info.stats);
+	d->it.k++;
+	if (d->out && d->out(d->ctx, t, y, y + ode->n, &info))
+		return 1;
+	return 0;
+}
+
+/* serve every output time <= t from the stepper's interpolant */
+static int deliver_upto(drv *d, double t, bl_err *e)
+{
+	double to;
+	double quad[3];
+	while ((to = out_time(&d->it)) <= t + tiny_at(t)) {
+		if (to > t) to = t;
+		if (d->st->dky(&d->r, to, d->yo, quad) < 0)
+			return bli_fail(e, "interpolation at output time %.9g failed", to);
+		if (deliver(d, to, d->yo, quad))
+			return 1;
+	}
+	return 0;
+}
+
+static int setup_roots(bli_run *r, bl_err *e)
+{
+	bl_ode *ode = r->ode;
+	int nr = 0;
+	for (int k = 0; k < ode->nc; k++)
+		nr += ode->c[k].law->nkinks;
+	if (nr == 0)
+		return 0;
+	r->rc = malloc((size_t)nr * sizeof(int));
+	r->rv = malloc((size_t)nr * sizeof(double));
+	if (!r->rc || !r->rv)
+		return bli_fail(e, "out of memory (events)");
+	for (int k = 0; k < ode->nc; k++)
+		for (int j = 0; j < ode->c[k].law->nkinks; j++) {
+			r->rc[r->nroots] = k;
+			r->rv[r->nroots] = ode->c[k].law->kinks[j];
+			r->nroots++;
+		}
+	return 0;
+}
+
+static int check_opts(const bl_run_opts *o, bl_err *e)
+{
+	if (!(o->rtol > 0 && o->rtol < 1))
+		return bli_fail(e, "rtol = %g must be in (0, 1)", o->rtol);
+	if (!(o->atol > 0))
+		return bli_fail(e, "atol = %g must be > 0", o->atol);
+	if (o->atol_v < 0)
+		return bli_fail(e, "atol_v = %g must be >= 0", o->atol_v);
+	if (!(isfinite(o->t0) && isfinite(o->t1) && o->t1 > o->t0))
+		return bli_fail(e, "time span [%g, %g]: need finite t0 < t1", o->t0, o->t1);
+	if (o->method != BL_METHOD_BDF && o->method != BL_METHOD_BS23)
+		return bli_fail(e, "unknown method %d", (int)o->method);
+	if (o->dt_out < 0)
+		return bli_fail(e, "output interval %g must be >= 0", o->dt_out);
+	if (o->tout)
+		for (int k = 0; k < o->ntout; k++) {
+			if (o->tout[k] < o->t0 || o->tout[k] > o->t1)
+				return bli_fail(e, "output time %g outside [%g, %g]", o->tout[k], o->t0, o->t1);
+			if (k > 0 && o->tout[k] < o->tout[k - 1])
+				return bli_fail(e, "output times must ascend (%g after %g)", o->tout[k], o->tout[k - 1]);
+		}
+	return 0;
+}
+
+/* text for a failure: the time and the dof */
+static void fail_text(drv *d, bl_err *e, double t)
+{
+	bl_ode *ode = d->r.ode;
+	int64_t n = ode->n, k;
+	char why[512];
+	snprintf(why, sizeof why, "%.300s", e ? e->msg : "");
+	d->res->status = BL_RUN_FAILED;
+	d->res->t_fail = t;
+	if (ode->bad_idx >= 0) {
+		k = ode->bad_idx;
+		d->res->bad_dof = k;
+		bli_fail(e, "state not finite at t = %.9g s: %s of dof %lld (%s)", ode->bad_t,
+			 k < n ? "displacement" : "velocity", (long long)(k % n), why);
+		return;
+	}
+	k = d->st->worst(&d->r);
+	d->res->bad_dof = -1;
+	if (k >= 0)
+		bli_fail(e, "solver failure at t = %.9g s: %s; largest local error in the %s of dof %lld",
+			 t, why, k < n ? "displacement" : "velocity", (long long)(k % n));
+	else
+		bli_fail(e, "solver failure at t = %.9g s: %s", t, why);
+}
+
+/* integrate piece by piece; returns 0, 1 (stopped) or -1 (failure) */
+static int run_pieces(drv *d, const double *y0, bl_err *e)
+{
+	const bl_run_opts *o = d->r.o;
+	const bl_system *s = d->r.ode->s;
+	bl_ode *ode = d->r.ode;
+	int64_t n2 = 2 * d->r.n;
+	double t = o->t0, quad[3] = { 0, 0, 0 };
+	long max_steps = o->max_steps > 0 ? o->max_steps : 100000000L;
+	double *y = d->yo;
+	int started = 0;
+
+	memcpy(y, y0, (size_t)n2 * sizeof(double));
+	while (out_time(&d->it) <= o->t0 + tiny_at(o->t0))
+		if (deliver(d, o->t0, y0, quad))
+			return 1;
+	while (t < o->t1) {
+		double tb = next_edge(s, t);
+		if (tb > o->t1 - tiny_at(o->t1)) tb = o->t1;
+		ode->use_ref = 1;
+		ode->t_ref = 0.5 * (t + tb);
+		int rc = started ? d->st->reinit(&d->r, t, y, quad, e) : d->st->create(&d->r, t, y, e);
+		if (rc) { fail_text(d, e, t); return -1; }
+		if (started) d->acc.restarts++;
+		started = 1;
+		if (d->st->set_stop(&d->r, tb, e)) { fail_text(d, e, t); return -1; }
+		for (;;) {
+			double tr;
+			if (o->interrupt && *o->interrupt) {
+				d->res->status = BL_RUN_INTERRUPTED;
+				d->res->t_end = t;
+				return 1;
+			}
+			int f = d->st->step(&d->r, &tr, e);
+			if (f == BLI_STEP_FAIL) { fail_text(d, e, tr); return -1; }
+			int st = deliver_upto(d, f == BLI_STEP_TSTOP ? tb : tr, e);
+			if (st < 0) { fail_text(d, e, tr); return -1; }
+			t = (f == BLI_STEP_TSTOP) ? tb : tr;
+			d->res->t_end = t;
+			if (st > 0) { d->res->status = BL_RUN_STOPPED; return 1; }
+			bl_stats now;
+			fill_stats(d, &now);
+			if (now.steps > max_steps) {
+				bli_fail(e, "more than %ld steps", max_steps);
+				fail_text(d, e, t);
+				return -1;
+			}
+			if (f == BLI_STEP_TSTOP || t >= tb)
+				break;
+			if (f == BLI_STEP_ROOT) {
+				/* a kink: restart so each piece of the law is smooth */
+				d->r.nevents++;
+				if (d->st->dky(&d->r, t, y, quad) < 0 ||
+				    (d->st->stats(&d->r, &d->acc), 0) ||
+				    d->st->reinit(&d->r, t, y, quad, e)) {
+					fail_text(d, e, t);
+					return -1;
+				}
+				d->acc.restarts++;
+				if (d->st->set_stop(&d->r, tb, e)) { fail_text(d, e, t); return -1; }
+			}
+		}
+		/* state at the end of the piece, for the restart */
+		if (d->st->dky(&d->r, tb, y, quad) < 0) {
+			bli_fail(e, "interpolation at %.9g failed", tb);
+			fail_text(d, e, tb);
+			return -1;
+		}
+		if (tb < o->t1)
+			d->st->stats(&d->r, &d->acc);  /* counters restart with reinit */
+		t = tb;
+	}
+	return 0;
+}
+
+int bl_integrate(const bl_system *s, const bl_run_opts *o, bl_output_fn out, void *ctx,
+		 bl_run_result *res, bl_err *e)
+{
+	bl_run_result dummy;
+	if (!res) res = &dummy;
+	memset(res, 0, sizeof *res);
+	res->status = BL_RUN_FAILED;
+	res->bad_dof = -1;
+	double w0 = now_s();
+	if (!o || check_opts(o, e))
+		return -1;
+	drv d;
+	memset(&d, 0, sizeof d);
+	d.res = res;
+	d.out = out;
+	d.ctx = ctx;
+	d.st = o->method == BL_METHOD_BS23 ? &bli_arkode_stepper : &bli_cvode_stepper;
+	d.r.o = o;
+	res->t_end = o->t0;
+	out_init(&d.it, o);
+	d.r.ode = bl_ode_new(s, e);
+	if (!d.r.ode)
+		return -1;
+	int64_t n = s->n;
+	d.r.n = n;
+	d.r.atol_v = o->atol_v > 0 ? o->atol_v : 1000.0 * o->atol;
+	int rc = -1;
+	double *y0 = calloc((size_t)(2 * n), sizeof(double));
+	d.yo = malloc((size_t)(2 * n) * sizeof(double));
+	d.slip = malloc((size_t)(d.r.ode->nc + 1) * sizeof(double));
+	d.ftan = malloc((size_t)(d.r.ode->nc + 1) * sizeof(double));
+	if (!y0 || !d.yo || !d.slip || !d.ftan) {
+		bli_fail(e, "out of memory");
+		goto done;
+	}
+	if (o->q0) memcpy(y0, o->q0, (size_t)n * sizeof(double));
+	if (o->qd0) memcpy(y0 + n, o->qd0, (size_t)n * sizeof(double));
+	for (int64_t k = 0; k < 2 * n; k++)
+		if (!isfinite(y0[k])) {
+			bli_fail(e, "initial state not finite at %s of dof %lld",
+				 k < n ? "displacement" : "velocity", (long long)(k % n));
+			goto done;
+		}
+	d.e0 = bli_kinetic(d.r.ode, y0 + n) + bli_potential(d.r.ode, y0);
+	if (o->events && setup_roots(&d.r, e))
+		goto done;
+	if (SUNContext_Create(NULL, &d.r.ctx) != 0) {
+		bli_fail(e, "SUNContext_Create failed");
+		goto done;
+	}
+	rc = run_pieces(&d, y0, e);
+	if (d.r.mem)
+		fill_stats(&d, &res->stats);
+	if (rc == 0) {
+		res->status = BL_RUN_DONE;
+		res->t_end = o->t1;
+	}
+	if (rc > 0) rc = 0;
+done:
+	d.st->destroy(&d.r);
+	if (d.r.ctx) SUNContext_Free(&d.r.ctx);
+	bl_ode_free(d.r.ode);
+	free(d.r.rc); free(d.r.rv);
+	free(y0); free(d.yo); free(d.slip); free(d.ftan);
+	res->wall_s = now_s() - w0;
+	return rc;
+}

@@ -1,0 +1,60 @@
+/* bl_step.h: what the driver (bl_integrate.c) needs from a SUNDIALS stepper
+ * (bl_cvode.c: CVODES BDF, bl_arkode.c: ARKODE ERKStep BS23). Private. */
+#ifndef BL_STEP_H
+#define BL_STEP_H
+
+#include "bl_ode.h"
+#include <sundials/sundials_context.h>
+#include <sundials/sundials_nvector.h>
+#include <sundials/sundials_matrix.h>
+#include <sundials/sundials_linearsolver.h>
+
+typedef struct bli_run bli_run;
+
+/* step(): outcome of one internal step */
+enum { BLI_STEP_OK = 0, BLI_STEP_TSTOP = 1, BLI_STEP_ROOT = 2, BLI_STEP_FAIL = -1 };
+
+typedef struct bli_stepper {
+	const char *name;
+	/* create at (t0, y0, quad0 = 0) */
+	int (*create)(bli_run *r, double t0, const double *y0, bl_err *e);
+	/* restart at (t, y, quad): a new smooth piece */
+	int (*reinit)(bli_run *r, double t, const double *y, const double *quad, bl_err *e);
+	int (*set_stop)(bli_run *r, double tstop, bl_err *e);
+	/* one step; *t is the time reached (a root or tstop) */
+	int (*step)(bli_run *r, double *t, bl_err *e);
+	/* state y (2n) and quadratures (3) at t inside the last step */
+	int (*dky)(bli_run *r, double t, double *y, double *quad);
+	/* solver counters since the last create/reinit, into s (added) */
+	void (*stats)(bli_run *r, bl_stats *s);
+	/* dof with the largest weighted local error (for failure messages) */
+	int64_t (*worst)(bli_run *r);
+	void (*destroy)(bli_run *r);
+} bli_stepper;
+
+extern const bli_stepper bli_cvode_stepper;
+extern const bli_stepper bli_arkode_stepper;
+
+struct bli_run {
+	bl_ode *ode;
+	const bl_run_opts *o;
+	int64_t n;
+	SUNContext ctx;
+	void *mem;              /* CVODES or ARKODE memory */
+	N_Vector y, yq, ytmp;   /* state, quadratures, work */
+	SUNMatrix A;
+	SUNLinearSolver LS;
+	double atol_v;
+	/* events: root k is slip(contact rc[k]) - rv[k] */
+	int nroots;
+	int *rc;
+	double *rv;
+	long nevents;
+};
+
+/* root functions g_k = c_{rc[k]} - rv[k] from the velocities u */
+void bli_roots(const bli_run *r, const double *u, double *g);
+/* the stepper's failure text */
+int bli_sun_fail(bl_err *e, const char *what, int flag, const char *(*name)(long));
+
+#endif
