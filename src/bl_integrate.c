@@ -125,7 +125,8 @@ typedef struct {
 static void fill_stats(drv *d, bl_stats *s)
 {
 	*s = d->acc;
-	d->st->stats(&d->r, s);
+	if (d->r.mem)
+		d->st->stats(&d->r, s);
 	s->rhs_evals = d->r.ode->nrhs;
 	s->jac_evals = d->r.ode->njac;
 	s->lin_setups = d->r.ode->nsetup;
