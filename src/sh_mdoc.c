@@ -64,15 +64,56 @@ static int literal_para(sh_buf *b, const sh_para *p)
 	return sh_buf_puts(b, ".Ed\n");
 }
 
+/* Filling prose for mdoc: like sh_text_fill, but every sentence starts on
+ * a new line (mdoc's rule; mandoc warns otherwise). */
+typedef struct prose_state {
+	sh_buf line;
+	sh_buf *out;
+	int sentence_end;   /* the last word ended a sentence */
+	int failed;
+} prose_state;
+
+static int ends_sentence(const char *w, size_t n)
+{
+	while (n > 0 && strchr(")]\"'", w[n - 1]))
+		n--;
+	return n > 1 && strchr(".!?", w[n - 1]);
+}
+
+static int flush_line(prose_state *st)
+{
+	if (st->line.len == 0)
+		return 0;
+	int rc = sh_mdoc_escape(st->out, st->line.data, st->line.len);
+	sh_buf_clear(&st->line);
+	return rc;
+}
+
+static int prose_word(const char *w, size_t n, void *ctx)
+{
+	prose_state *st = ctx;
+	int starts = *w >= 'A' && *w <= 'Z';
+	if (st->line.len > 0 && ((st->sentence_end && starts) ||
+				 st->line.len + 1 + n > MDOC_WIDTH))
+		if (flush_line(st) != 0)
+			return -1;
+	if (st->line.len > 0 && sh_buf_putc(&st->line, ' ') != 0)
+		return -1;
+	if (sh_buf_append(&st->line, w, n) != 0)
+		return -1;
+	st->sentence_end = ends_sentence(w, n);
+	return 0;
+}
+
 static int prose_para(sh_buf *b, const sh_para *p, int first)
 {
-	sh_buf filled = { 0 };
-	int rc = sh_text_fill(&filled, p->text, p->len, MDOC_WIDTH);
-	if (rc == 0 && !first)
-		rc = sh_buf_puts(b, ".Pp\n");
+	prose_state st = { .out = b };
+	int rc = first ? 0 : sh_buf_puts(b, ".Pp\n");
 	if (rc == 0)
-		rc = sh_text_lines(filled.data, filled.len - 1, escape_line, b);
-	sh_buf_free(&filled);
+		rc = sh_text_words(p->text, p->len, prose_word, &st);
+	if (rc == 0)
+		rc = flush_line(&st);
+	sh_buf_free(&st.line);
 	return rc;
 }
 
