@@ -1,0 +1,132 @@
+/* sh_bl.h: the domain commands, binding the physics core (bl_*) to the
+ * language. One session per interpreter holds the named library (materials,
+ * sections, shrouds, blade definitions), the current model and the recorded
+ * runs. Values are copied when an object is used, so redefining a material
+ * changes only the blades defined after it. */
+#ifndef SH_BL_H
+#define SH_BL_H
+
+#include <stdio.h>
+#include "lfi.h"
+#include "bl_model.h"
+#include "bl_integrate.h"
+
+#define SH_NAME_MAX 64
+
+typedef struct sh_named_material { char name[SH_NAME_MAX]; bl_material v; } sh_named_material;
+typedef struct sh_named_section { char name[SH_NAME_MAX]; bl_section v; } sh_named_section;
+typedef struct sh_named_shroud { char name[SH_NAME_MAX]; bl_shroud v; } sh_named_shroud;
+typedef struct sh_named_blade { char name[SH_NAME_MAX]; bl_blade_def v; } sh_named_blade;
+
+/* One recorded signal: its name as the user wrote it, its unit, and how to
+ * compute it from a state (kind, index). */
+typedef struct sh_signal {
+	char name[SH_NAME_MAX];
+	const char *unit;
+	int kind;          /* SH_SIG_* in sh_bl_signal.c */
+	int64_t index;     /* dof, contact, force or energy index */
+} sh_signal;
+
+/* A finished (or stopped) run: nrows samples of t and nsig signals, stored
+ * row by row: data[r * (nsig + 1) + 0] = t, then the signals. */
+typedef struct sh_run {
+	char name[SH_NAME_MAX];
+	int nsig;
+	sh_signal *sig;
+	long nrows, cap;
+	double *data;
+	bl_run_result res;
+	bl_method method;
+	char status_msg[512];
+} sh_run;
+
+typedef struct sh_session {
+	int nmat, nsec, nshr, nbld, nrun;
+	sh_named_material *mat;
+	sh_named_section *sec;
+	sh_named_shroud *shr;
+	sh_named_blade *bld;
+	sh_run **run;
+	bl_model *model;        /* the current model (never NULL) */
+	int have_model;         /* 0 until reference, row or ring defines one */
+	unsigned run_counter;
+	int refs;               /* commands that hold the session */
+} sh_session;
+
+/* Registers every domain command; the session is freed with the interp. */
+int sh_bl_register(lfi_interp *in);
+
+/* ---- session (sh_bl_session.c) ---- */
+sh_session *sh_session_new(void);
+void sh_session_free(void *s);
+/* Named lookups; NULL if absent. */
+sh_named_material *sh_find_material(sh_session *s, const char *name);
+sh_named_section *sh_find_section(sh_session *s, const char *name);
+sh_named_shroud *sh_find_shroud(sh_session *s, const char *name);
+sh_named_blade *sh_find_blade(sh_session *s, const char *name);
+sh_run *sh_find_run(sh_session *s, const char *name);
+/* Adds or replaces; returns the slot, NULL if out of memory. */
+sh_named_material *sh_put_material(sh_session *s, const char *name);
+sh_named_section *sh_put_section(sh_session *s, const char *name);
+sh_named_shroud *sh_put_shroud(sh_session *s, const char *name);
+sh_named_blade *sh_put_blade(sh_session *s, const char *name);
+int sh_put_run(sh_session *s, sh_run *r);   /* takes ownership, replaces same name */
+void sh_run_free(sh_run *r);
+/* Deep copy of a blade definition into dst (dst's arrays are allocated). */
+int sh_blade_copy(bl_blade_def *dst, const bl_blade_def *src);
+void sh_blade_clear(bl_blade_def *b);
+/* Checks a name: letters, digits, '_', '-', '.', at most SH_NAME_MAX-1. */
+int sh_name_ok(lfi_interp *in, const char *name, int argi);
+/* Error unless a model exists (reference, row or ring). */
+int sh_need_model(lfi_interp *in, sh_session *s);
+/* Assembles the current model; sets the error on failure. */
+bl_system *sh_assemble(lfi_interp *in, sh_session *s);
+
+/* ---- signals (sh_bl_signal.c) ---- */
+/* Parses a signal name against the system; error with the list of kinds. */
+int sh_signal_parse(lfi_interp *in, const bl_system *sys, const char *name, sh_signal *sig, int argi);
+/* Value of the signal at an output. */
+double sh_signal_value(const sh_signal *sig, const bl_system *sys, double t, const double *q,
+		       const double *qd, const bl_run_info *info);
+/* The default signals of a run: v and phi of each shroud (at most 8 blades),
+ * the slip of each contact (at most 8). */
+int sh_signal_defaults(const bl_system *sys, sh_signal **out, int *n);
+
+/* ---- files (sh_bl_file.c): atomic writes ---- */
+typedef struct sh_afile sh_afile;
+/* Opens a temporary file beside path ("-" means stdout). */
+sh_afile *sh_afile_open(const char *path, char *err, size_t errlen);
+FILE *sh_afile_stream(sh_afile *f);
+/* Flushes, syncs and renames into place; 0 or -1 with err. Frees f. */
+int sh_afile_commit(sh_afile *f, char *err, size_t errlen);
+/* Removes the temporary file. Frees f. */
+void sh_afile_abort(sh_afile *f);
+/* Writes a run's table (t and signals, rows with t in [from, to]). */
+int sh_run_write(sh_afile *f, const sh_run *r, const int *cols, int ncols, double from, double to);
+
+/* Command handlers, one per command, in sh_bl_cmd_*.c. */
+#define SH_BL_CMD(name) lfi_status name(lfi_interp *in, int argc, char **argv, void *client)
+SH_BL_CMD(sh_cmd_reference);
+SH_BL_CMD(sh_cmd_material);
+SH_BL_CMD(sh_cmd_section);
+SH_BL_CMD(sh_cmd_shroud);
+SH_BL_CMD(sh_cmd_blade);
+SH_BL_CMD(sh_cmd_row);
+SH_BL_CMD(sh_cmd_friction_element);
+SH_BL_CMD(sh_cmd_friction);
+SH_BL_CMD(sh_cmd_damping);
+SH_BL_CMD(sh_cmd_speed);
+SH_BL_CMD(sh_cmd_excite);
+SH_BL_CMD(sh_cmd_show);
+SH_BL_CMD(sh_cmd_reset);
+SH_BL_CMD(sh_cmd_modes);
+SH_BL_CMD(sh_cmd_campbell);
+SH_BL_CMD(sh_cmd_run);
+SH_BL_CMD(sh_cmd_table);
+SH_BL_CMD(sh_cmd_stat);
+SH_BL_CMD(sh_cmd_stats);
+SH_BL_CMD(sh_cmd_runs);
+SH_BL_CMD(sh_cmd_signals);
+SH_BL_CMD(sh_cmd_plot);
+
+#endif

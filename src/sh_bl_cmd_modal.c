@@ -1,0 +1,177 @@
+/* sh_bl_cmd_modal.c: modal analysis and the Campbell table. */
+#include "sh_bl.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* A model of blade 1 of the current model alone: same blade, speed and
+ * damping; no neighbours, no friction elements, no excitation. */
+static bl_model *single_blade(lfi_interp *in, const bl_model *m)
+{
+	bl_model *b = calloc(1, sizeof *b);
+	if (!b || !(b->blades = calloc(1, sizeof *b->blades)) || sh_blade_copy(&b->blades[0], &m->blades[0])) {
+		bl_model_free(b);
+		lfi_error(in, "out of memory");
+		return NULL;
+	}
+	b->nblades = 1;
+	b->damping = m->damping;
+	b->rpm = m->rpm;
+	b->pitch = m->pitch;
+	b->exc.kind = BL_EXC_NONE;
+	b->exc.t_off = INFINITY;
+	b->exc.tab_blade = -1;
+	return b;
+}
+
+/* scope=blade|assembly: the model to analyse (a new one for blade). */
+static bl_model *scope_model(lfi_interp *in, sh_session *s, lfi_keys *k, int *owned)
+{
+	int scope;
+	if (!sh_need_model(in, s) || lfi_keys_enum(in, k, "scope", 1, &scope))
+		return NULL;
+	*owned = scope == 0;
+	return scope == 0 ? single_blade(in, s->model) : s->model;
+}
+
+static const lfi_keyspec modes_keys[] = {
+	{ "count", LFI_KEY_INT, 0, NULL, "number of modes (default 6)" },
+	{ "scope", LFI_KEY_ENUM, 0, "blade|assembly", "blade 1 alone, or the whole assembly (default)" },
+	{ "gyroscopic", LFI_KEY_BOOL, 0, NULL, "include the gyroscopic coupling (default yes)" },
+	{ "rpm", LFI_KEY_DOUBLE, 0, NULL, "speed for this analysis (default the model's)" },
+	{ NULL, 0, 0, NULL, NULL }
+};
+
+static void modes_print(lfi_interp *in, const bl_modes *md, double rpm)
+{
+	char f[32], z[32], b[32];
+	printf("# mode freq/Hz damping_ratio type bending_share rpm/min^-1\n");
+	for (int i = 0; i < md->n; i++)
+		printf("%d %s %s %s %s %g\n", i + 1, lfi_format_double(in, md->freq_hz[i], f),
+		       lfi_format_double(in, md->damping[i], z),
+		       md->type[i] == BL_MODE_BENDING ? "bending" : "torsion",
+		       lfi_format_double(in, md->bend_share[i], b), rpm);
+}
+
+/* Result: a list of the frequencies. */
+static lfi_status modes_result(lfi_interp *in, const bl_modes *md)
+{
+	char **w = calloc((size_t)md->n + 1, sizeof *w), buf[32];
+	if (!w)
+		goto oom;
+	for (int i = 0; i < md->n; i++)
+		if (!(w[i] = strdup(lfi_format_double(in, md->freq_hz[i], buf)))) {
+			lfi_list_free(w, i);
+			goto oom;
+		}
+	char *l = lfi_list_join(md->n, w);
+	lfi_list_free(w, md->n);
+	if (!l)
+		goto oom;
+	lfi_set_result(in, l);
+	free(l);
+	return LFI_OK;
+oom:
+	lfi_error(in, "out of memory");
+	return LFI_ERROR;
+}
+
+SH_BL_CMD(sh_cmd_modes)
+{
+	sh_session *s = client;
+	lfi_keys *k = lfi_keys_parse(in, argc, argv, 1, modes_keys, 0, 0);
+	if (!k)
+		return LFI_ERROR;
+	lfi_status st = LFI_ERROR;
+	int owned = 0, gyro;
+	long long count;
+	double rpm, save = 0;
+	bl_system *sys = NULL;
+	bl_modes *md = NULL;
+	bl_model *m = scope_model(in, s, k, &owned);
+	if (!m || lfi_keys_int(in, k, "count", 6, &count) || lfi_keys_bool(in, k, "gyroscopic", 1, &gyro) ||
+	    lfi_keys_double(in, k, "rpm", m->rpm, &rpm))
+		goto out;
+	if (count < 1 || count > 100000) {
+		lfi_keys_error(in, k, "count", "count = %lld: must be 1 ... 100000", count);
+		goto out;
+	}
+	if (!(rpm >= 0 && rpm <= 1e6)) {
+		lfi_keys_error(in, k, "rpm", "rpm = %g: must be 0 ... 1e6", rpm);
+		goto out;
+	}
+	save = m->rpm;
+	m->rpm = rpm;
+	bl_err e = { "" };
+	sys = bl_assemble(m, &e);
+	m->rpm = save;
+	if (!sys || !(md = bl_modal(sys, (int)count, gyro && rpm > 0, &e))) {
+		lfi_error(in, "%s", e.msg);
+		goto out;
+	}
+	modes_print(in, md, rpm);
+	st = modes_result(in, md);
+out:
+	bl_modes_free(md);
+	bl_system_free(sys);
+	if (owned)
+		bl_model_free(m);
+	lfi_keys_free(k);
+	return st;
+}
+
+static const lfi_keyspec campbell_keys[] = {
+	{ "rpm", LFI_KEY_LIST, 1, NULL, "list of speeds, rpm (e.g. [range 0 400 50])" },
+	{ "count", LFI_KEY_INT, 0, NULL, "modes per speed (default 4)" },
+	{ "scope", LFI_KEY_ENUM, 0, "blade|assembly", "blade 1 alone, or the whole assembly (default)" },
+	{ NULL, 0, 0, NULL, NULL }
+};
+
+SH_BL_CMD(sh_cmd_campbell)
+{
+	sh_session *s = client;
+	lfi_keys *k = lfi_keys_parse(in, argc, argv, 1, campbell_keys, 0, 0);
+	if (!k)
+		return LFI_ERROR;
+	lfi_status st = LFI_ERROR;
+	int owned = 0, nr = 0;
+	long long count;
+	double *rpm = NULL, *f = NULL;
+	bl_model *m = scope_model(in, s, k, &owned);
+	if (!m || lfi_keys_list(in, k, "rpm", &rpm, &nr) || lfi_keys_int(in, k, "count", 4, &count))
+		goto out;
+	if (count < 1 || count > 1000 || nr < 1) {
+		lfi_error(in, "campbell: need at least one speed and count = 1 ... 1000");
+		goto out;
+	}
+	if (!(f = malloc((size_t)nr * (size_t)count * sizeof *f))) {
+		lfi_error(in, "out of memory");
+		goto out;
+	}
+	bl_err e = { "" };
+	if (bl_campbell(m, rpm, nr, (int)count, f, &e)) {
+		lfi_error(in, "%s", e.msg);
+		goto out;
+	}
+	char buf[32];
+	printf("# rpm/min^-1");
+	for (int i = 0; i < count; i++)
+		printf(" f%d/Hz", i + 1);
+	printf("\n");
+	for (int r = 0; r < nr; r++) {
+		printf("%g", rpm[r]);
+		for (int i = 0; i < count; i++)
+			printf(" %s", lfi_format_double(in, f[r * count + i], buf));
+		printf("\n");
+	}
+	lfi_set_result(in, "");
+	st = LFI_OK;
+out:
+	free(rpm);
+	free(f);
+	if (owned)
+		bl_model_free(m);
+	lfi_keys_free(k);
+	return st;
+}

@@ -1,0 +1,267 @@
+/* sh_bl_cmd_run.c: the run command: integrate the current model in time and
+ * record the signals the user names. */
+#include "sh_bl.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+
+static const lfi_keyspec run_keys[] = {
+	{ "name", LFI_KEY_STRING, 0, NULL, "name of the run (default run1, run2, ...)" },
+	{ "duration", LFI_KEY_DOUBLE, 0, NULL, "simulated time from t = 0, s (default 1)" },
+	{ "method", LFI_KEY_ENUM, 0, "bdf|bs23", "integrator (default bdf)" },
+	{ "rtol", LFI_KEY_DOUBLE, 0, NULL, "relative tolerance (default 1e-6)" },
+	{ "atol", LFI_KEY_DOUBLE, 0, NULL, "absolute tolerance on displacements, m or rad (default 1e-10)" },
+	{ "dt", LFI_KEY_DOUBLE, 0, NULL, "output interval, s (default 1e-4)" },
+	{ "events", LFI_KEY_BOOL, 0, NULL, "restart at the kinks of the friction law" },
+	{ "record", LFI_KEY_STRING, 0, NULL, "list of signal names (default v and slip of every blade and contact)" },
+	{ "out", LFI_KEY_STRING, 0, NULL, "none (default), - for standard output, or a file" },
+	{ "max_steps", LFI_KEY_INT, 0, NULL, "limit on solver steps" },
+	{ NULL, 0, 0, NULL, NULL }
+};
+
+#define ROWS_MAX_BYTES (4.0 * 1024 * 1024 * 1024)
+
+typedef struct run_ctx {
+	lfi_interp *in;
+	const bl_system *sys;
+	sh_run *run;
+	double t1;
+	int progress;
+	double last_print;
+	int oom;
+} run_ctx;
+
+static double wall_now(void)
+{
+	struct timespec ts;
+	clock_gettime(CLOCK_MONOTONIC, &ts);
+	return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+static int record(void *p, double t, const double *q, const double *qd, const bl_run_info *info)
+{
+	run_ctx *c = p;
+	sh_run *r = c->run;
+	int w = r->nsig + 1;
+	if (r->nrows == r->cap) {
+		long cap = r->cap ? 2 * r->cap : 1024;
+		double *d = realloc(r->data, (size_t)cap * (size_t)w * sizeof *d);
+		if (!d) {
+			c->oom = 1;
+			return 1;
+		}
+		r->data = d;
+		r->cap = cap;
+	}
+	double *row = r->data + r->nrows * w;
+	row[0] = t;
+	for (int k = 0; k < r->nsig; k++)
+		row[1 + k] = sh_signal_value(&r->sig[k], c->sys, t, q, qd, info);
+	r->nrows++;
+	if (c->progress) {
+		double now = wall_now();
+		if (now - c->last_print > 0.25) {
+			fprintf(stderr, "\rrun %s: t = %.4g s of %g (%.0f%%) ", r->name, t, c->t1, 100 * t / c->t1);
+			c->last_print = now;
+		}
+	}
+	return lfi_interrupted(c->in) ? 1 : 0;
+}
+
+/* The signals of record= (or the defaults). */
+static lfi_status run_signals(lfi_interp *in, lfi_keys *k, const bl_system *sys, sh_run *r)
+{
+	const char *list = NULL;
+	if (lfi_keys_string(in, k, "record", NULL, &list))
+		return LFI_ERROR;
+	if (!list) {
+		if (sh_signal_defaults(sys, &r->sig, &r->nsig)) {
+			lfi_error(in, "out of memory");
+			return LFI_ERROR;
+		}
+		return LFI_OK;
+	}
+	char **names;
+	int n = lfi_list_split(in, list, &names);
+	if (n < 0)
+		return LFI_ERROR;
+	lfi_status st = LFI_ERROR;
+	if (n == 0) {
+		lfi_keys_error(in, k, "record", "record: expected at least one signal name");
+		goto out;
+	}
+	if (!(r->sig = calloc((size_t)n, sizeof *r->sig))) {
+		lfi_error(in, "out of memory");
+		goto out;
+	}
+	for (int i = 0; i < n; i++, r->nsig++)
+		if (sh_signal_parse(in, sys, names[i], &r->sig[i], -1))
+			goto out;
+	st = LFI_OK;
+out:
+	lfi_list_free(names, n);
+	return st;
+}
+
+/* Options from the keys; checks ranges and the size of the record. */
+static lfi_status run_options(lfi_interp *in, lfi_keys *k, bl_run_opts *o, int nsig)
+{
+	int method = 0, ev = o->events;
+	long long ms = 0;
+	if (lfi_keys_double(in, k, "duration", 1.0, &o->t1) || lfi_keys_enum(in, k, "method", 0, &method) ||
+	    lfi_keys_double(in, k, "rtol", o->rtol, &o->rtol) || lfi_keys_double(in, k, "atol", o->atol, &o->atol) ||
+	    lfi_keys_double(in, k, "dt", 1e-4, &o->dt_out) || lfi_keys_bool(in, k, "events", ev, &ev) ||
+	    lfi_keys_int(in, k, "max_steps", 0, &ms))
+		return LFI_ERROR;
+	o->method = method ? BL_METHOD_BS23 : BL_METHOD_BDF;
+	o->events = ev;
+	o->max_steps = (long)ms;
+	if (!(o->t1 > 0) || !isfinite(o->t1)) {
+		lfi_keys_error(in, k, "duration", "duration = %g: must be > 0", o->t1);
+		return LFI_ERROR;
+	}
+	if (!(o->rtol >= 1e-14 && o->rtol <= 0.1)) {
+		lfi_keys_error(in, k, "rtol", "rtol = %g: must be 1e-14 ... 0.1", o->rtol);
+		return LFI_ERROR;
+	}
+	if (!(o->atol > 0 && o->atol < 1)) {
+		lfi_keys_error(in, k, "atol", "atol = %g: must lie in (0, 1)", o->atol);
+		return LFI_ERROR;
+	}
+	if (!(o->dt_out > 0) || !isfinite(o->dt_out)) {
+		lfi_keys_error(in, k, "dt", "dt = %g: must be > 0", o->dt_out);
+		return LFI_ERROR;
+	}
+	double rows = floor(o->t1 / o->dt_out) + 2, bytes = rows * (nsig + 1) * 8.0;
+	if (bytes > ROWS_MAX_BYTES) {
+		lfi_keys_error(in, k, "dt", "dt = %g over %g s gives %.3g samples of %d columns, %.3g GB: "
+			       "too large (the limit is %.0f GB); raise dt or record fewer signals",
+			       o->dt_out, o->t1, rows, nsig + 1, bytes / 1e9, ROWS_MAX_BYTES / 1e9);
+		return LFI_ERROR;
+	}
+	return LFI_OK;
+}
+
+static void run_report(const sh_run *r)
+{
+	const bl_stats *st = &r->res.stats;
+	fprintf(stderr, "run %s: %s, t = %g s, %ld steps, %ld rhs, %ld jac, %ld setups, %ld err-test fails, "
+		"%ld newton fails, %ld restarts, %.3g s wall\n",
+		r->name, bl_method_name(r->method), r->res.t_end, st->steps, st->rhs_evals, st->jac_evals,
+		st->lin_setups, st->err_test_fails, st->nonlin_conv_fails, st->restarts, r->res.wall_s);
+}
+
+/* Writes the run's table to out (unless none). */
+static lfi_status run_output(lfi_interp *in, const sh_run *r, const char *out)
+{
+	if (strcmp(out, "none") == 0)
+		return LFI_OK;
+	char err[600];
+	sh_afile *f = sh_afile_open(out, err, sizeof err);
+	if (!f) {
+		lfi_error(in, "%s", err);
+		return LFI_ERROR;
+	}
+	int *cols = malloc((size_t)r->nsig * sizeof *cols + 1);
+	if (!cols) {
+		sh_afile_abort(f);
+		lfi_error(in, "out of memory");
+		return LFI_ERROR;
+	}
+	for (int c = 0; c < r->nsig; c++)
+		cols[c] = c;
+	int bad = sh_run_write(f, r, cols, r->nsig, -INFINITY, INFINITY);
+	free(cols);
+	if (bad) {
+		sh_afile_abort(f);
+		lfi_error(in, "cannot write '%s'", out);
+		return LFI_ERROR;
+	}
+	if (sh_afile_commit(f, err, sizeof err)) {
+		lfi_error(in, "%s", err);
+		return LFI_ERROR;
+	}
+	return LFI_OK;
+}
+
+static lfi_status run_integrate(lfi_interp *in, sh_session *s, lfi_keys *k, const bl_system *sys, sh_run *r)
+{
+	bl_run_opts o;
+	bl_run_opts_default(&o);
+	const char *out;
+	if (run_signals(in, k, sys, r) || run_options(in, k, &o, r->nsig) ||
+	    lfi_keys_string(in, k, "out", "none", &out))
+		return LFI_ERROR;
+	if (strcmp(out, "none") && strcmp(out, "-") && access(out, F_OK) == 0 && access(out, W_OK) != 0) {
+		lfi_keys_error(in, k, "out", "cannot write '%s': permission denied", out);
+		return LFI_ERROR;
+	}
+	r->method = o.method;
+	run_ctx c = { in, sys, r, o.t1, isatty(2), wall_now(), 0 };
+	bl_err e = { "" };
+	int rc = bl_integrate(sys, &o, record, &c, &r->res, &e);
+	if (c.progress)
+		fprintf(stderr, "\r\033[K");
+	run_report(r);
+	lfi_status st = LFI_OK;
+	if (c.oom) {
+		lfi_error(in, "run %s: out of memory after %ld samples (t = %g s); the samples so far are kept", r->name, r->nrows, r->res.t_end);
+		st = LFI_ERROR;
+	} else if (rc != 0) {
+		lfi_error(in, "run %s failed: %s; the %ld samples up to t = %g s are kept", r->name, e.msg, r->nrows, r->res.t_end);
+		st = LFI_ERROR;
+	} else if (r->res.status == BL_RUN_STOPPED || r->res.status == BL_RUN_INTERRUPTED) {
+		lfi_error(in, "run %s interrupted at t = %g s; the %ld samples so far are kept", r->name, r->res.t_end, r->nrows);
+		st = LFI_ERROR;
+	}
+	if (st == LFI_OK && run_output(in, r, out))
+		st = LFI_ERROR;
+	(void)s;
+	return st;
+}
+
+SH_BL_CMD(sh_cmd_run)
+{
+	sh_session *s = client;
+	lfi_keys *k = lfi_keys_parse(in, argc, argv, 1, run_keys, 0, 0);
+	if (!k)
+		return LFI_ERROR;
+	lfi_status st = LFI_ERROR;
+	bl_system *sys = NULL;
+	sh_run *r = calloc(1, sizeof *r);
+	const char *name;
+	char dflt[32];
+	snprintf(dflt, sizeof dflt, "run%u", s->run_counter + 1);
+	if (!r) {
+		lfi_error(in, "out of memory");
+		goto out;
+	}
+	if (lfi_keys_string(in, k, "name", dflt, &name))
+		goto out;
+	if (!sh_name_ok(in, name, 1))
+		goto out;
+	snprintf(r->name, sizeof r->name, "%s", name);
+	if (!(sys = sh_assemble(in, s)))
+		goto out;
+	st = run_integrate(in, s, k, sys, r);
+	if (r->nrows > 0 || st == LFI_OK) {
+		if (sh_put_run(s, r)) {
+			lfi_error(in, "out of memory");
+			st = LFI_ERROR;
+			goto out;
+		}
+		s->run_counter++;
+		if (st == LFI_OK)
+			lfi_set_result(in, r->name);
+		r = NULL;
+	}
+out:
+	sh_run_free(r);
+	bl_system_free(sys);
+	lfi_keys_free(k);
+	return st;
+}

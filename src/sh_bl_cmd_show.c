@@ -1,0 +1,159 @@
+/* sh_bl_cmd_show.c: show, reset and signals: what is defined. */
+#include "sh_bl.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+static void show_library(lfi_interp *in, const sh_session *s)
+{
+	printf("materials:");
+	for (int i = 0; i < s->nmat; i++)
+		printf(" %s", s->mat[i].name);
+	printf("\nsections:");
+	for (int i = 0; i < s->nsec; i++)
+		printf(" %s", s->sec[i].name);
+	printf("\nshrouds:");
+	for (int i = 0; i < s->nshr; i++)
+		printf(" %s", s->shr[i].name);
+	printf("\nblades:");
+	for (int i = 0; i < s->nbld; i++)
+		printf(" %s", s->bld[i].name);
+	printf("\nruns:");
+	for (int i = 0; i < s->nrun; i++)
+		printf(" %s", s->run[i]->name);
+	printf("\n");
+	(void)in;
+}
+
+static const char *law_text(const bl_law *l, char *buf, size_t n)
+{
+	if (!l->name || strcmp(l->name, "none") == 0)
+		snprintf(buf, n, "none");
+	else if (strcmp(l->name, "paper") == 0)
+		snprintf(buf, n, "paper fs=%g fd=%g d=%g cr=%g", l->p[0], l->p[1], l->p[2], l->p[3]);
+	else
+		snprintf(buf, n, "%s f=%g %s=%g", l->name, l->p[0], strcmp(l->name, "tanh") ? "eps" : "ceps", l->p[1]);
+	return buf;
+}
+
+static void show_model(const bl_model *m)
+{
+	const bl_blade_def *b = &m->blades[0];
+	double L = 0;
+	for (int i = 0; i < b->nel; i++)
+		L += b->len[i];
+	printf("assembly: %s\nblades: %d\nelements_per_blade: %d\nblade_length_m: %g\nroot_radius_m: %g\n",
+	       m->ring ? "ring" : "row", m->nblades, b->nel, L, b->r0);
+	printf("shroud_mass_kg: %g\nmass_matrix: %s\npitch_deg: %g\nspeed_rpm: %g\n", b->shroud.m,
+	       b->lumped ? "lumped" : "consistent", m->pitch * 180 / M_PI, m->rpm);
+	static const char *const dk[] = { "none", "ratio", "alpha-beta" };
+	printf("damping: %s", dk[m->damping.kind]);
+	if (m->damping.kind == BL_DAMP_RATIO)
+		printf(" ratio=%g", m->damping.zeta);
+	if (m->damping.kind == BL_DAMP_ALPHABETA)
+		printf(" alpha=%g beta=%g", m->damping.alpha, m->damping.beta);
+	printf("\nfriction_elements: %d\n", m->nfric);
+	char buf[160];
+	for (int k = 0; k < m->nfric; k++) {
+		const bl_friction_def *f = &m->fric[k];
+		printf("friction_element_%d: mass=%g stiffness=%g radius=%g beta_deg=%g delta_deg=%g arm_a=%g arm_b=%g pull=%g law=%s\n",
+		       k + 1, f->me, f->ke, f->re, f->beta * 180 / M_PI, f->delta * 180 / M_PI, f->rA, f->rB, f->Fp,
+		       law_text(&f->law, buf, sizeof buf));
+	}
+	const bl_excitation_def *x = &m->exc;
+	static const char *const ek[] = { "none", "harmonic", "pulses", "table" };
+	printf("excitation: %s", ek[x->kind]);
+	if (x->kind == BL_EXC_HARMONIC)
+		printf(" amplitude=%g frequency=%g", x->F0, x->freq);
+	if (x->kind == BL_EXC_HARMONIC && x->phase_given)
+		printf(" phase_deg=%g", x->phase * 180 / M_PI);
+	if (x->kind == BL_EXC_PULSES)
+		printf(" amplitude=%g period=%g width=%g", x->F0, x->period, x->tau);
+	if (x->kind == BL_EXC_PULSES && x->delay_given)
+		printf(" delay=%g", x->delay);
+	if (x->kind == BL_EXC_TABLE)
+		printf(" samples=%d", x->ntab);
+	if (isfinite(x->t_off))
+		printf(" off=%g", x->t_off);
+	printf("\n");
+}
+
+SH_BL_CMD(sh_cmd_show)
+{
+	sh_session *s = client;
+	if (argc != 1) {
+		lfi_error(in, "wrong # args: should be \"show\"");
+		return LFI_ERROR;
+	}
+	show_library(in, s);
+	if (s->have_model)
+		show_model(s->model);
+	else
+		printf("assembly: none\n");
+	lfi_set_result(in, "");
+	return LFI_OK;
+}
+
+SH_BL_CMD(sh_cmd_reset)
+{
+	sh_session *s = client;
+	if (argc != 1) {
+		lfi_error(in, "wrong # args: should be \"reset\"");
+		return LFI_ERROR;
+	}
+	sh_session *fresh = sh_session_new();
+	if (!fresh) {
+		lfi_error(in, "out of memory");
+		return LFI_ERROR;
+	}
+	sh_session tmp = *s;
+	*s = *fresh;
+	s->refs = tmp.refs;
+	*fresh = tmp;
+	sh_session_free(fresh);
+	lfi_set_result(in, "");
+	return LFI_OK;
+}
+
+/* Prints the signal names of the current model, one per line with unit. */
+SH_BL_CMD(sh_cmd_signals)
+{
+	sh_session *s = client;
+	if (argc != 1) {
+		lfi_error(in, "wrong # args: should be \"signals\"");
+		return LFI_ERROR;
+	}
+	bl_system *sys = sh_assemble(in, s);
+	if (!sys)
+		return LFI_ERROR;
+	printf("# signal unit what\n");
+	for (int b = 0; b < sys->nblades; b++) {
+		printf("v%d m shroud displacement of blade %d\n", b + 1, b + 1);
+		printf("psi%d rad shroud slope of blade %d\n", b + 1, b + 1);
+		printf("phi%d rad shroud twist of blade %d\n", b + 1, b + 1);
+		printf("force%d N excitation force on blade %d\n", b + 1, b + 1);
+	}
+	for (int c = 0; c < sys->ncontacts; c++) {
+		const bl_contact *ct = &sys->contacts[c];
+		int k = ct->element + 1;
+		printf("slip%c%d m/s slip velocity at contact %c of friction element %d\n", ct->side, k, ct->side, k);
+		printf("ft%c%d N friction force at contact %c of friction element %d\n", ct->side, k, ct->side, k);
+		printf("n%c%d N normal force at contact %c of friction element %d\n", ct->side, k, ct->side, k);
+	}
+	for (int k = 0; k < sys->nelements; k++)
+		printf("ve%d m displacement of friction element %d\n", k + 1, k + 1);
+	static const char *const en[] = { "ekin kinetic", "epot potential", "work excitation-work",
+					   "visc viscous-dissipation", "fric friction-dissipation", "balance balance-error" };
+	for (int i = 0; i < 6; i++) {
+		char nm[32];
+		const char *sp = strchr(en[i], ' ');
+		snprintf(nm, sizeof nm, "%.*s", (int)(sp - en[i]), en[i]);
+		printf("%s J %s energy\n", nm, sp + 1);
+	}
+	printf("# also vB_N psiB_N phiB_N (node N of blade B), vdotB psidotB phidotB, vedotK\n");
+	bl_system_free(sys);
+	lfi_set_result(in, "");
+	return LFI_OK;
+}

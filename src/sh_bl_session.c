@@ -1,0 +1,173 @@
+/* sh_bl_session.c: the session of the domain commands: named library
+ * objects, the current model, recorded runs. */
+#include "sh_bl.h"
+
+#include <ctype.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+sh_session *sh_session_new(void)
+{
+	sh_session *s = calloc(1, sizeof *s);
+	if (!s)
+		return NULL;
+	bl_err e;
+	s->model = bl_model_reference(2, 0, 5, &e);
+	if (!s->model) {
+		free(s);
+		return NULL;
+	}
+	return s;
+}
+
+void sh_run_free(sh_run *r)
+{
+	if (!r)
+		return;
+	free(r->sig);
+	free(r->data);
+	free(r);
+}
+
+void sh_blade_clear(bl_blade_def *b)
+{
+	free(b->len);
+	free(b->sec);
+	b->len = NULL;
+	b->sec = NULL;
+	b->nel = 0;
+}
+
+void sh_session_free(void *p)
+{
+	sh_session *s = p;
+	if (!s)
+		return;
+	for (int k = 0; k < s->nbld; k++)
+		sh_blade_clear(&s->bld[k].v);
+	for (int k = 0; k < s->nrun; k++)
+		sh_run_free(s->run[k]);
+	free(s->mat);
+	free(s->sec);
+	free(s->shr);
+	free(s->bld);
+	free(s->run);
+	bl_model_free(s->model);
+	free(s);
+}
+
+int sh_blade_copy(bl_blade_def *dst, const bl_blade_def *src)
+{
+	*dst = *src;
+	dst->len = malloc((size_t)src->nel * sizeof *dst->len);
+	dst->sec = malloc((size_t)src->nel * sizeof *dst->sec);
+	if (!dst->len || !dst->sec) {
+		sh_blade_clear(dst);
+		return -1;
+	}
+	memcpy(dst->len, src->len, (size_t)src->nel * sizeof *dst->len);
+	memcpy(dst->sec, src->sec, (size_t)src->nel * sizeof *dst->sec);
+	return 0;
+}
+
+/* Finds name in an array of records whose first member is the name. */
+static void *find_named(void *arr, int n, size_t size, const char *name)
+{
+	char *p = arr;
+	for (int k = 0; k < n; k++, p += size)
+		if (strcmp(p, name) == 0)
+			return p;
+	return NULL;
+}
+
+/* Appends a zeroed record named name; the array grows by doubling. */
+static void *put_named(void **arr, int *n, size_t size, const char *name)
+{
+	void *old = find_named(*arr, *n, size, name);
+	if (old)
+		return old;
+	if ((*n & (*n - 1)) == 0) {   /* n is 0 or a power of two: grow */
+		size_t cap = *n ? 2 * (size_t)*n : 4;
+		void *a = realloc(*arr, cap * size);
+		if (!a)
+			return NULL;
+		*arr = a;
+	}
+	char *p = (char *)*arr + (size_t)*n * size;
+	memset(p, 0, size);
+	snprintf(p, SH_NAME_MAX, "%s", name);
+	(*n)++;
+	return p;
+}
+
+#define SH_FIND(fn, T, arr, cnt) \
+	T *fn(sh_session *s, const char *name) { return find_named(s->arr, s->cnt, sizeof(T), name); }
+#define SH_PUT(fn, T, arr, cnt) \
+	T *fn(sh_session *s, const char *name) { return put_named((void **)&s->arr, &s->cnt, sizeof(T), name); }
+
+SH_FIND(sh_find_material, sh_named_material, mat, nmat)
+SH_FIND(sh_find_section, sh_named_section, sec, nsec)
+SH_FIND(sh_find_shroud, sh_named_shroud, shr, nshr)
+SH_FIND(sh_find_blade, sh_named_blade, bld, nbld)
+SH_PUT(sh_put_material, sh_named_material, mat, nmat)
+SH_PUT(sh_put_section, sh_named_section, sec, nsec)
+SH_PUT(sh_put_shroud, sh_named_shroud, shr, nshr)
+SH_PUT(sh_put_blade, sh_named_blade, bld, nbld)
+
+sh_run *sh_find_run(sh_session *s, const char *name)
+{
+	for (int k = 0; k < s->nrun; k++)
+		if (strcmp(s->run[k]->name, name) == 0)
+			return s->run[k];
+	return NULL;
+}
+
+int sh_put_run(sh_session *s, sh_run *r)
+{
+	for (int k = 0; k < s->nrun; k++)
+		if (strcmp(s->run[k]->name, r->name) == 0) {
+			sh_run_free(s->run[k]);
+			s->run[k] = r;
+			return 0;
+		}
+	sh_run **a = realloc(s->run, ((size_t)s->nrun + 1) * sizeof *a);
+	if (!a)
+		return -1;
+	s->run = a;
+	s->run[s->nrun++] = r;
+	return 0;
+}
+
+int sh_name_ok(lfi_interp *in, const char *name, int argi)
+{
+	size_t n = strlen(name);
+	int ok = n > 0 && n < SH_NAME_MAX && (isalpha((unsigned char)name[0]) || name[0] == '_');
+	for (size_t k = 0; ok && k < n; k++) {
+		unsigned char c = (unsigned char)name[k];
+		ok = isalnum(c) || c == '_' || c == '-' || c == '.';
+	}
+	if (!ok)
+		lfi_error_at_arg(in, argi, "bad name '%s': expected a letter, then letters, digits, "
+				 "'_', '-' or '.', at most %d characters", name, SH_NAME_MAX - 1);
+	return ok;
+}
+
+int sh_need_model(lfi_interp *in, sh_session *s)
+{
+	if (s->have_model)
+		return 1;
+	lfi_error(in, "no model yet: define one with 'reference', 'row' or 'ring'");
+	return 0;
+}
+
+bl_system *sh_assemble(lfi_interp *in, sh_session *s)
+{
+	if (!sh_need_model(in, s))
+		return NULL;
+	bl_err e = { "" };
+	bl_system *sys = bl_assemble(s->model, &e);
+	if (!sys)
+		lfi_error(in, "%s", e.msg);
+	return sys;
+}
