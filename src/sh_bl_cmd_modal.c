@@ -40,31 +40,57 @@ static const lfi_keyspec modes_keys[] = {
 	{ "scope", LFI_KEY_ENUM, 0, "blade|assembly", "blade 1 alone, or the whole assembly (default)" },
 	{ "gyroscopic", LFI_KEY_BOOL, 0, NULL, "include the gyroscopic coupling (default yes)" },
 	{ "rpm", LFI_KEY_DOUBLE, 0, NULL, "speed for this analysis (default the model's)" },
+	{ "out", LFI_KEY_STRING, 0, NULL, "- for standard output (default), none, or a file" },
 	{ NULL, 0, 0, NULL, NULL }
 };
 
-static void modes_print(lfi_interp *in, const bl_modes *md, double rpm)
+static void modes_print(lfi_interp *in, FILE *fp, const bl_modes *md, double rpm)
 {
 	char f[32], z[32], b[32];
-	printf("# mode freq/Hz damping_ratio type bending_share rpm/min^-1\n");
+	fprintf(fp, "# mode freq/Hz damping_ratio type bending_share rpm/min^-1\n");
 	for (int i = 0; i < md->n; i++)
-		printf("%d %s %s %s %s %g\n", i + 1, lfi_format_double(in, md->freq_hz[i], f),
+		fprintf(fp, "%d %s %s %s %s %g\n", i + 1, lfi_format_double(in, md->freq_hz[i], f),
 		       lfi_format_double(in, md->damping[i], z),
 		       md->type[i] == BL_MODE_BENDING ? "bending" : "torsion",
 		       lfi_format_double(in, md->bend_share[i], b), rpm);
 }
 
-/* Result: a list of the frequencies. */
+/* Writes the table to out: "-", none or a file (atomically). */
+static lfi_status modes_output(lfi_interp *in, lfi_keys *k, const bl_modes *md, double rpm)
+{
+	const char *out;
+	char err[600];
+	if (lfi_keys_string(in, k, "out", "-", &out))
+		return LFI_ERROR;
+	if (strcmp(out, "none") == 0)
+		return LFI_OK;
+	sh_afile *f = sh_afile_open(out, err, sizeof err);
+	if (!f) {
+		lfi_keys_error(in, k, "out", "%s", err);
+		return LFI_ERROR;
+	}
+	modes_print(in, sh_afile_stream(f), md, rpm);
+	if (sh_afile_commit(f, err, sizeof err)) {
+		lfi_error(in, "%s", err);
+		return LFI_ERROR;
+	}
+	return LFI_OK;
+}
+
+/* Result: a list of {frequency type} pairs. */
 static lfi_status modes_result(lfi_interp *in, const bl_modes *md)
 {
-	char **w = calloc((size_t)md->n + 1, sizeof *w), buf[32];
+	char **w = calloc((size_t)md->n + 1, sizeof *w), buf[64], num[32];
 	if (!w)
 		goto oom;
-	for (int i = 0; i < md->n; i++)
-		if (!(w[i] = strdup(lfi_format_double(in, md->freq_hz[i], buf)))) {
+	for (int i = 0; i < md->n; i++) {
+		snprintf(buf, sizeof buf, "%s %s", lfi_format_double(in, md->freq_hz[i], num),
+			 md->type[i] == BL_MODE_BENDING ? "bending" : "torsion");
+		if (!(w[i] = strdup(buf))) {
 			lfi_list_free(w, i);
 			goto oom;
 		}
+	}
 	char *l = lfi_list_join(md->n, w);
 	lfi_list_free(w, md->n);
 	if (!l)
@@ -110,8 +136,8 @@ SH_BL_CMD(sh_cmd_modes)
 		lfi_error(in, "%s", e.msg);
 		goto out;
 	}
-	modes_print(in, md, rpm);
-	st = modes_result(in, md);
+	if (modes_output(in, k, md, rpm) == LFI_OK)
+		st = modes_result(in, md);
 out:
 	bl_modes_free(md);
 	bl_system_free(sys);

@@ -113,13 +113,15 @@ static const sh_bl_cmd table[] = {
 	  "and normal force at contacts A and B of element K), forceB (excitation of blade B), and "
 	  "the energies ekin epot work visc fric balance.",
 	  NULL },
-	{ "modes", sh_cmd_modes, "modes ?count=N? ?scope=blade|assembly? ?gyroscopic=BOOL? ?rpm=N?",
-	  "Modal analysis with friction off (the springs k_e stay): prints a table of the lowest count "
+	{ "modes", sh_cmd_modes, "modes ?count=N? ?scope=blade|assembly? ?gyroscopic=BOOL? ?rpm=N? ?out=-|none|PATH?",
+	  "Modal analysis with friction off (the springs k_e stay): writes a table of the lowest count "
 	  "modes (default 6) with frequency, modal damping ratio, type (bending or torsion, from the "
-	  "share of the kinetic energy in v and psi) and that share, and returns the list of "
+	  "share of the kinetic energy in v and psi) and that share, to standard output (default), "
+	  "to a file, or nowhere with out=none, and returns a list of {frequency type} pairs, "
 	  "frequencies in Hz. scope=blade analyses blade 1 alone. At speed the gyroscopic coupling is "
-	  "included unless gyroscopic=no. rpm= analyses at another speed than the model's.",
-	  KEYS("count", "scope", "gyroscopic", "rpm") },
+	  "included unless gyroscopic=no. rpm= analyses at another speed than the model's.\n\n"
+	  "  set f1 [lindex [lindex [modes scope=blade out=none] 0] 0]",
+	  KEYS("count", "scope", "gyroscopic", "rpm", "out") },
 	{ "campbell", sh_cmd_campbell, "campbell rpm=LIST ?count=N? ?scope=blade|assembly?",
 	  "Prints the Campbell table: the lowest count frequencies (default 4) at each speed of the "
 	  "list.\n\n"
@@ -149,6 +151,16 @@ static const sh_bl_cmd table[] = {
 	{ "stats", sh_cmd_stats, "stats ?run=NAME? signal=NAME ?from=S? ?to=S?",
 	  "Prints every statistic of stat as name: value lines, such as peak_v2_m: 0.0012.",
 	  KEYS("run", "signal", "from", "to") },
+	{ "plot", sh_cmd_plot,
+	  "plot ?run=NAMES? ?signals=LIST? ?from=S? ?to=S? ?png=PATH? ?size=WxH? ?title=TEXT? ?script=PATH?",
+	  "Plots recorded signals against time with gnuplot: in a window when there is a display, as "
+	  "text on standard error at a terminal without one, or into a PNG picture with png= "
+	  "(written under a temporary name and renamed when complete). Several runs overlay. "
+	  "Signals with another unit than the first use the right axis. script= also keeps the "
+	  "gnuplot script, which holds its data. Without gnuplot, plot says so and writes that "
+	  "script (to bladesh-plot.gp unless script= names a file).\n\n"
+	  "  plot run={d2 d50} signals=v2 from=0.9 png=v2.png",
+	  KEYS("run", "signals", "from", "to", "png", "size", "title", "script") },
 	{ "runs", sh_cmd_runs, "runs",
 	  "Lists the recorded runs: name, method, status, end time, samples, steps, wall time and "
 	  "signals.",

@@ -1,0 +1,304 @@
+/* sh_bl_cmd_plot.c: plots of recorded signals with gnuplot.
+ *
+ * The gnuplot script is self-contained (the data are an inline data block),
+ * so the same text can be written to a file when gnuplot is missing. A PNG is
+ * written to a temporary name and renamed when gnuplot has finished. */
+#include "sh_bl.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+static const lfi_keyspec plot_keys[] = {
+	{ "run", LFI_KEY_STRING, 0, NULL, "run name, or a list of runs to overlay (default the latest)" },
+	{ "signals", LFI_KEY_STRING, 0, NULL, "list of recorded signals (default the first)" },
+	{ "from", LFI_KEY_DOUBLE, 0, NULL, "start of the window, s" },
+	{ "to", LFI_KEY_DOUBLE, 0, NULL, "end of the window, s" },
+	{ "png", LFI_KEY_STRING, 0, NULL, "write a PNG picture to this file instead of a window" },
+	{ "title", LFI_KEY_STRING, 0, NULL, "title of the plot" },
+	{ "script", LFI_KEY_STRING, 0, NULL, "also write the gnuplot script to this file" },
+	{ "size", LFI_KEY_STRING, 0, NULL, "PNG size in pixels, WxH (default 1000x600)" },
+	{ NULL, 0, 0, NULL, NULL }
+};
+
+typedef struct plot_spec {
+	int nruns;
+	sh_run **runs;
+	int nsig;
+	char **sig;         /* signal names */
+	int *col;           /* nruns x nsig column of each */
+	double from, to;
+	const char *png, *title, *size;
+} plot_spec;
+
+static int have_gnuplot(void)
+{
+	const char *path = getenv("PATH");
+	if (!path)
+		return 0;
+	char *p = strdup(path), *save = NULL, buf[4096];
+	int ok = 0;
+	for (char *d = p ? strtok_r(p, ":", &save) : NULL; d && !ok; d = strtok_r(NULL, ":", &save)) {
+		snprintf(buf, sizeof buf, "%s/gnuplot", d);
+		ok = access(buf, X_OK) == 0;
+	}
+	free(p);
+	return ok;
+}
+
+/* A gnuplot string literal: backslashes and quotes escaped. */
+static void gp_string(FILE *fp, const char *s)
+{
+	fputc('"', fp);
+	for (; *s; s++) {
+		if (*s == '"' || *s == '\\')
+			fputc('\\', fp);
+		fputc(*s == '\n' ? ' ' : *s, fp);
+	}
+	fputc('"', fp);
+}
+
+static void gp_data(FILE *fp, const plot_spec *p, int r)
+{
+	const sh_run *run = p->runs[r];
+	int w = run->nsig + 1;
+	fprintf(fp, "$run%d << EOD\n", r);
+	for (long i = 0; i < run->nrows; i++) {
+		const double *row = run->data + i * w;
+		if (row[0] < p->from || row[0] > p->to)
+			continue;
+		fprintf(fp, "%.10g", row[0]);
+		for (int c = 0; c < p->nsig; c++)
+			fprintf(fp, " %.10g", row[1 + p->col[r * p->nsig + c]]);
+		fputc('\n', fp);
+	}
+	fprintf(fp, "EOD\n");
+}
+
+/* Signals with another unit than the first go on the right axis. */
+static void gp_script(FILE *fp, const plot_spec *p, const char *terminal, const char *output)
+{
+	const sh_run *r0 = p->runs[0];
+	const char *u0 = r0->sig[p->col[0]].unit, *u1 = NULL;
+	for (int r = 0; r < p->nruns; r++)
+		gp_data(fp, p, r);
+	fprintf(fp, "set terminal %s\n", terminal);
+	if (output) {
+		fprintf(fp, "set output ");
+		gp_string(fp, output);
+		fputc('\n', fp);
+	}
+	fprintf(fp, "set title ");
+	gp_string(fp, p->title);
+	fprintf(fp, "\nset xlabel \"t (s)\"\nset grid\nset key outside bottom center horizontal\n");
+	for (int c = 0; c < p->nsig; c++) {
+		const char *u = r0->sig[p->col[c]].unit;
+		if (strcmp(u, u0) != 0 && !u1)
+			u1 = u;
+	}
+	fprintf(fp, "set ylabel \"(%s)\"\n", u0);
+	if (u1)
+		fprintf(fp, "set y2label \"(%s)\"\nset y2tics\nset ytics nomirror\n", u1);
+	fprintf(fp, "plot ");
+	for (int r = 0; r < p->nruns; r++)
+		for (int c = 0; c < p->nsig; c++) {
+			const char *u = r0->sig[p->col[c]].unit;
+			char t[200];
+			snprintf(t, sizeof t, "%s%s%s (%s)", p->nruns > 1 ? p->runs[r]->name : "",
+				 p->nruns > 1 ? " " : "", p->sig[c], u);
+			fprintf(fp, "%s$run%d using 1:%d with lines %s title ", r || c ? ", " : "", r, c + 2,
+				strcmp(u, u0) ? "axes x1y2" : "axes x1y1");
+			gp_string(fp, t);
+		}
+	fprintf(fp, "\n");
+	if (output)
+		fprintf(fp, "unset output\n");
+}
+
+static lfi_status plot_runs(lfi_interp *in, sh_session *s, lfi_keys *k, plot_spec *p)
+{
+	const char *list;
+	char **names = NULL;
+	if (lfi_keys_string(in, k, "run", NULL, &list))
+		return LFI_ERROR;
+	if (!list) {
+		if (s->nrun == 0) {
+			lfi_error(in, "no runs yet: use 'run' first");
+			return LFI_ERROR;
+		}
+		p->runs = malloc(sizeof *p->runs);
+		if (!p->runs)
+			goto oom;
+		p->runs[0] = s->run[s->nrun - 1];
+		p->nruns = 1;
+		return LFI_OK;
+	}
+	int n = lfi_list_split(in, list, &names);
+	if (n < 0)
+		return LFI_ERROR;
+	if (n == 0 || !(p->runs = calloc((size_t)n, sizeof *p->runs))) {
+		lfi_list_free(names, n);
+		if (n == 0) {
+			lfi_keys_error(in, k, "run", "run: expected at least one run name");
+			return LFI_ERROR;
+		}
+		goto oom;
+	}
+	for (int i = 0; i < n; i++)
+		if (!(p->runs[i] = sh_find_run(s, names[i]))) {
+			lfi_keys_error(in, k, "run", "no run named '%s' (see 'runs')", names[i]);
+			lfi_list_free(names, n);
+			return LFI_ERROR;
+		}
+	p->nruns = n;
+	lfi_list_free(names, n);
+	return LFI_OK;
+oom:
+	lfi_error(in, "out of memory");
+	return LFI_ERROR;
+}
+
+static lfi_status plot_signals(lfi_interp *in, lfi_keys *k, plot_spec *p)
+{
+	const char *list;
+	if (lfi_keys_string(in, k, "signals", NULL, &list))
+		return LFI_ERROR;
+	if (!list)
+		list = p->runs[0]->sig[0].name;
+	if ((p->nsig = lfi_list_split(in, list, &p->sig)) < 0) {
+		p->nsig = 0;
+		return LFI_ERROR;
+	}
+	if (p->nsig == 0) {
+		lfi_keys_error(in, k, "signals", "signals: expected at least one signal name");
+		return LFI_ERROR;
+	}
+	if (!(p->col = calloc((size_t)p->nruns * (size_t)p->nsig, sizeof *p->col))) {
+		lfi_error(in, "out of memory");
+		return LFI_ERROR;
+	}
+	for (int r = 0; r < p->nruns; r++)
+		for (int c = 0; c < p->nsig; c++) {
+			const sh_run *run = p->runs[r];
+			int j = -1;
+			for (int i = 0; i < run->nsig; i++)
+				if (strcmp(run->sig[i].name, p->sig[c]) == 0)
+					j = i;
+			if (j < 0) {
+				lfi_keys_error(in, k, "signals", "run %s did not record '%s'", run->name, p->sig[c]);
+				return LFI_ERROR;
+			}
+			p->col[r * p->nsig + c] = j;
+		}
+	return LFI_OK;
+}
+
+/* Writes the script (atomically) to path. */
+static lfi_status write_script(lfi_interp *in, const plot_spec *p, const char *path, const char *term, const char *out)
+{
+	char err[600];
+	sh_afile *f = sh_afile_open(path, err, sizeof err);
+	if (!f) {
+		lfi_error(in, "%s", err);
+		return LFI_ERROR;
+	}
+	gp_script(sh_afile_stream(f), p, term, out);
+	if (sh_afile_commit(f, err, sizeof err)) {
+		lfi_error(in, "%s", err);
+		return LFI_ERROR;
+	}
+	return LFI_OK;
+}
+
+/* Runs gnuplot on the script; for a PNG, into path.tmp then renamed. */
+static lfi_status run_gnuplot(lfi_interp *in, const plot_spec *p, const char *term)
+{
+	char *tmp = NULL;
+	if (p->png) {
+		size_t n = strlen(p->png) + 16;
+		if (!(tmp = malloc(n))) {
+			lfi_error(in, "out of memory");
+			return LFI_ERROR;
+		}
+		snprintf(tmp, n, "%s.tmp%ld", p->png, (long)getpid());
+	}
+	fflush(stdout);
+	FILE *gp = popen(p->png ? "gnuplot" : "gnuplot -persist", "w");
+	if (!gp) {
+		lfi_error(in, "cannot start gnuplot: %s", strerror(errno));
+		free(tmp);
+		return LFI_ERROR;
+	}
+	/* no window: the text plot goes to stderr, stdout stays data only */
+	gp_script(gp, p, term, tmp ? tmp : strncmp(term, "dumb", 4) == 0 ? "/dev/stderr" : NULL);
+	int status = pclose(gp);
+	lfi_status st = LFI_OK;
+	if (status != 0) {
+		lfi_error(in, "gnuplot failed (status %d)", WIFEXITED(status) ? WEXITSTATUS(status) : -1);
+		st = LFI_ERROR;
+	} else if (tmp && rename(tmp, p->png) != 0) {
+		lfi_error(in, "cannot write '%s': %s", p->png, strerror(errno));
+		st = LFI_ERROR;
+	}
+	if (tmp && st != LFI_OK)
+		unlink(tmp);
+	free(tmp);
+	return st;
+}
+
+static void plot_free(plot_spec *p)
+{
+	free(p->runs);
+	if (p->sig)
+		lfi_list_free(p->sig, p->nsig);
+	free(p->col);
+}
+
+SH_BL_CMD(sh_cmd_plot)
+{
+	sh_session *s = client;
+	lfi_keys *k = lfi_keys_parse(in, argc, argv, 1, plot_keys, 0, 0);
+	if (!k)
+		return LFI_ERROR;
+	plot_spec p = { 0 };
+	const char *script = NULL;
+	char term[128], deftitle[160];
+	lfi_status st = LFI_ERROR;
+	if (plot_runs(in, s, k, &p) || plot_signals(in, k, &p) ||
+	    lfi_keys_double(in, k, "from", -INFINITY, &p.from) || lfi_keys_double(in, k, "to", INFINITY, &p.to) ||
+	    lfi_keys_string(in, k, "png", NULL, &p.png) || lfi_keys_string(in, k, "script", NULL, &script) ||
+	    lfi_keys_string(in, k, "size", "1000x600", &p.size))
+		goto out;
+	snprintf(deftitle, sizeof deftitle, "run %s", p.runs[0]->name);
+	if (lfi_keys_string(in, k, "title", deftitle, &p.title))
+		goto out;
+	int w, h;
+	if (sscanf(p.size, "%dx%d", &w, &h) != 2 || w < 50 || h < 50 || w > 10000 || h > 10000) {
+		lfi_keys_error(in, k, "size", "size = '%s': expected WxH in pixels, e.g. 1000x600", p.size);
+		goto out;
+	}
+	if (p.png)
+		snprintf(term, sizeof term, "pngcairo size %d,%d", w, h);
+	else
+		snprintf(term, sizeof term, "%s", getenv("DISPLAY") ? "x11" : "dumb size 100,30");
+	if (script && write_script(in, &p, script, term, p.png))
+		goto out;
+	if (!have_gnuplot()) {
+		const char *path = script ? script : "bladesh-plot.gp";
+		if (!script && write_script(in, &p, path, term, p.png))
+			goto out;
+		fprintf(stderr, "plot: gnuplot is not installed; the script it would have used is in %s\n", path);
+		st = LFI_OK;
+		goto out;
+	}
+	st = run_gnuplot(in, &p, term);
+out:
+	if (st == LFI_OK)
+		lfi_set_result(in, "");
+	plot_free(&p);
+	lfi_keys_free(k);
+	return st;
+}
