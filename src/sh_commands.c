@@ -4,6 +4,7 @@
  * names (for completion), client. Nothing else needs to change: `help`,
  * completion and the man page pick it up. */
 #include "sh_commands.h"
+#include "sh_bl.h"
 
 #include <stddef.h>
 
@@ -49,9 +50,11 @@ const sh_command sh_command_table[] = {
 };
 
 /* Groups of commands that keep per-interpreter state (a client made for
- * each interpreter) register themselves; add their function here, e.g. the
- * domain commands' sh_bl_register. */
+ * each interpreter) register themselves through one function each, listed
+ * here: the domain commands (sh_bl_commands.c) hold one session per
+ * interpreter. */
 static int (*const sh_modules[])(lfi_interp *in) = {
+	sh_bl_register,
 	NULL
 };
 

@@ -191,7 +191,9 @@ static void first_session(const char *dir, const char *hist)
 	CHECK(send_keys(s, "while 1 {}\r") && (drain(s, 300), send_keys(s, "\x03")) &&
 	      expect(s, "interrupted") && expect(s, "bladesh> "), "repl-ctrl-c-interrupts");
 	CHECK(line_gives(s, "expr {2*500}\r", "1000\r\n"), "repl-works-after-interrupt");
-	CHECK(send_keys(s, "\x04") && finish(s) == 0, "repl-ctrl-d-exits-0");
+	int st = send_keys(s, "\x04") ? finish(s) : -2;
+	tlib_check(st == 0, "repl-ctrl-d-exits-0", "exit status %d; output after the mark: %.300s",
+		   st, s->out + s->mark);
 	char *h = read_file(hist);
 	CHECK(h != NULL, "repl-history-written");
 	CHECK(h && strstr(h, "set x [expr {6*7}]\n") && strstr(h, "expr {2*500}\n"),
