@@ -7,6 +7,37 @@
  *
  * The interpreter has no global state: every piece of state hangs off an
  * lfi_interp, so two interpreters can live in one process.
+ *
+ * Decisions:
+ *  - Numbers. expr computes with 64-bit integers and doubles. + - * ** of
+ *    two integers give an integer; integer overflow (in expr and incr) is
+ *    an error, never a silent wrap or promotion. / always divides in
+ *    floating point (1/2 is 0.5, 4/2 is 2.0); % needs integers. Division
+ *    by zero and non-finite results (exp(1000), sqrt(-1)) are errors.
+ *  - Printing. Integers print as integers ("2"). Doubles print in the
+ *    shortest of %.15g/%.16g/%.17g that reads back exactly, and a double
+ *    that is a whole number keeps a ".0" ("2.0", like Tcl), so
+ *    expr {1.0*2} is 2.0 and expr {1*2} is 2. `precision N` (1..17) uses
+ *    %.Ng instead; 0 restores the shortest exact form.
+ *  - Integer arguments (lfi_get_int, lfi_keys_int, indices) also accept a
+ *    double with an exact integer value ("4.0", "1e3"), because / gives
+ *    doubles; "5.5" is rejected.
+ *  - Text is UTF-8. A script (lfi_eval, source) containing a NUL byte or
+ *    an invalid UTF-8 sequence is rejected before it runs, with the error
+ *    at the offending byte ("invalid UTF-8 byte 0xff"). \xHH and \uHHHH
+ *    produce the UTF-8 encoding of that code point; \x00 is an error.
+ *    string length/index/range count characters; columns in error
+ *    reports count bytes, from 1.
+ *  - Limits: any single value or result at most 256 MiB, 1000 nested
+ *    evaluations ("too many nested evaluations (infinite recursion?)"),
+ *    1000 nested brackets or parentheses in one expression, range at
+ *    most 10000000 values. Exceeding one is an error, never a crash.
+ *  - Bodies in braces are kept byte for byte (a backslash-newline inside
+ *    braces is not replaced), so errors inside them report the exact
+ *    FILE:LINE:COL of the source.
+ *  - Text made at run time (eval "set $x 1", a body held in a variable)
+ *    has no place in a file: its errors are reported at the command that
+ *    evaluated it.
  */
 #ifndef LFI_H
 #define LFI_H
@@ -78,7 +109,9 @@ void lfi_set_resultf(lfi_interp *in, const char *fmt, ...) __attribute__((format
  * (shortest round-trip form by default). */
 void lfi_set_result_double(lfi_interp *in, double x);
 void lfi_set_result_int(lfi_interp *in, long long x);
-/* Formats a number as lfi_set_result_double does; buf needs 32 bytes. */
+/* Formats a number as lfi_set_result_double does; buf needs 32 bytes.
+ * A whole number keeps ".0" (2.0); infinities and NaN print as Inf, -Inf,
+ * NaN (expr never produces them). in may be NULL (shortest form). */
 const char *lfi_format_double(lfi_interp *in, double x, char *buf);
 
 /* Sets an error message; the location is the command being executed. */
@@ -96,7 +129,10 @@ const char *lfi_error_report(lfi_interp *in);
 const char *lfi_error_message(lfi_interp *in);
 
 /* Asks a running evaluation to stop at the next command boundary with the
- * error "interrupted". Safe to call from a signal handler. */
+ * error "interrupted". Safe to call from a signal handler. The flag is
+ * checked before every command and every loop round; it is cleared when
+ * a top-level lfi_eval stops because of it (so the next command of a
+ * REPL runs), or by lfi_clear_interrupt. */
 void lfi_interrupt(lfi_interp *in);
 /* Non-zero when an interrupt is pending; long host commands poll it. */
 int lfi_interrupted(lfi_interp *in);
@@ -121,7 +157,11 @@ char *lfi_list_join(int n, char *const *elems);
 
 /* ---- numbers ---- */
 /* Parse a whole word as a number; on failure set an error at argument argi
- * (or at the command if argi < 0) naming what was expected. */
+ * (or at the command if argi < 0) naming what was expected:
+ * "expected a number, got 'abc'", "expected an integer, got '5.5'".
+ * Integers: decimal, 0x hex, 0b binary; doubles: 1.5, 1e-3, .5; blanks
+ * around are allowed; inf and nan are not numbers. Return LFI_OK (0) or
+ * LFI_ERROR. */
 int lfi_get_double(lfi_interp *in, const char *s, double *out, int argi);
 int lfi_get_int(lfi_interp *in, const char *s, long long *out, int argi);
 
@@ -149,8 +189,16 @@ typedef struct lfi_keys lfi_keys;
  * against specs (terminated by an entry with name NULL); every unknown key
  * is reported by name, with the list of valid keys; a duplicate key is an
  * error; a missing required key is reported by name. Words without '=' are
- * positional and are collected in order if npos_max allows them. Returns
- * NULL with the error set. */
+ * positional and are collected in order if npos_max allows them
+ * (npos_max < 0: no limit). A key is a name (letters, digits, _ - .)
+ * before the first '='; "x=1" with x unknown is an unknown key, not a
+ * positional word. Returns NULL with the error set, pointing at the word:
+ *   unknown key 'lenght' for mesh; valid keys: length, elements; did you mean 'length'?
+ *   duplicate key 'length' for mesh
+ *   missing required key 'length' for mesh
+ *   too many positional arguments for mesh: at most 1, got 'x'
+ *   mesh needs at least 1 positional argument, got 0
+ * The lfi_keys keeps pointers into argv: free it before argv goes. */
 lfi_keys *lfi_keys_parse(lfi_interp *in, int argc, char **argv, int first,
 			 const lfi_keyspec *specs, int npos_min, int npos_max);
 void lfi_keys_free(lfi_keys *k);
@@ -171,7 +219,9 @@ lfi_status lfi_keys_bool(lfi_interp *in, lfi_keys *k, const char *name, int dflt
 /* *out is malloc'd (free it); *n its length; absent gives *out = NULL, *n = 0. */
 lfi_status lfi_keys_list(lfi_interp *in, lfi_keys *k, const char *name, double **out, int *n);
 
-/* Reports an error at the word of key name (for range checks by the host). */
+/* Reports an error at the word of key name (for range checks by the host).
+ * The message is prefixed "key 'NAME': ", as the typed getters do:
+ * lfi_keys_error(in, k, "elements", "must be at least 1, got %lld", n). */
 void lfi_keys_error(lfi_interp *in, lfi_keys *k, const char *name, const char *fmt, ...) __attribute__((format(printf, 4, 5)));
 
 #endif

@@ -177,7 +177,13 @@ const char *lfi_error_report(lfi_interp *in)
 	lfi_loc_print(b, &in->err_locs[0], &ls);
 	lfi_buf_printf(b, ": %s", lfi_error_message(in));
 	lfi_show_line(b, in->err_locs[0].src, in->err_locs[0].off, ls);
-	for (int i = 1; i < in->err_nlocs; i++) {
+	/* deep recursion: the first and last callers are the useful ones */
+	int n = in->err_nlocs, head = 10, tail = 5;
+	for (int i = 1; i < n; i++) {
+		if (n - 1 > head + tail + 1 && i == head + 1) {
+			lfi_buf_printf(b, "\n    ... (%d more callers)", n - 1 - head - tail);
+			i = n - tail;
+		}
 		lfi_buf_adds(b, "\n    called from ");
 		lfi_loc_print(b, &in->err_locs[i], NULL);
 	}

@@ -6,6 +6,7 @@
 #include "lfi_int.h"
 #include "lfi_list.h"
 #include <ctype.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -243,9 +244,17 @@ lfi_status lfi_keys_int(lfi_interp *in, lfi_keys *k, const char *name, long long
 	*out = dflt;
 	if (s < 0)
 		return s == -1 ? LFI_OK : LFI_ERROR;
-	if (lfi_num_parse(v, out, &d) != 1)
-		return lfi_keys_bad(in, k, s, "an integer", v);
-	return LFI_OK;
+	switch (lfi_num_parse(v, out, &d)) {
+	case 1:
+		return LFI_OK;
+	case 2: /* 4.0, as from expr {$n/2}, is an integer too */
+		if (d == floor(d) && fabs(d) < 9007199254740992.0) {
+			*out = (long long)d;
+			return LFI_OK;
+		}
+	}
+	*out = dflt;
+	return lfi_keys_bad(in, k, s, "an integer", v);
 }
 
 lfi_status lfi_keys_string(lfi_interp *in, lfi_keys *k, const char *name, const char *dflt, const char **out)
