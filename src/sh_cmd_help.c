@@ -24,7 +24,7 @@ static lfi_status unknown_command(lfi_interp *in, int argc, char **argv, const c
 {
 	sh_buf msg = { 0 };
 	int rc = sh_suggest(in, name, &msg);
-	lfi_error_at_arg(in, positional_index(argc, argv), "no command named \"%s\"%s",
+	lfi_error_at_arg(in, positional_index(argc, argv), "no command named '%s'%s",
 			 name, rc == 0 && msg.data ? msg.data : "");
 	sh_buf_free(&msg);
 	return LFI_ERROR;

@@ -13,14 +13,31 @@ static const lfi_keyspec write_specs[] = {
 	{ NULL, 0, 0, NULL, NULL }
 };
 
-/* Writes the positional words of k to f; returns 0 or -1 (errno set). */
-static int put_words(FILE *f, const lfi_keys *k, int newline)
+/* The words argv[first..argc) of the text. */
+typedef struct text_words {
+	int first, argc;
+	char **argv;
+} text_words;
+
+/* The keys come first; the text starts at the first word without '=', or
+ * after a word "--" (so that text may contain '='). */
+static text_words split_text(int argc, char **argv, int *keys_end)
 {
-	int n = lfi_keys_npos(k);
-	for (int i = 0; i < n; i++) {
-		if (i > 0 && fputc(' ', f) == EOF)
+	int i = 1;
+	while (i < argc && strcmp(argv[i], "--") != 0 && strchr(argv[i], '='))
+		i++;
+	*keys_end = i;
+	text_words t = { i < argc && strcmp(argv[i], "--") == 0 ? i + 1 : i, argc, argv };
+	return t;
+}
+
+/* Writes the text words to f; returns 0 or -1 (errno set). */
+static int put_words(FILE *f, const text_words *t, int newline)
+{
+	for (int i = t->first; i < t->argc; i++) {
+		if (i > t->first && fputc(' ', f) == EOF)
 			return -1;
-		if (fputs(lfi_keys_pos(k, i), f) == EOF)
+		if (fputs(t->argv[i], f) == EOF)
 			return -1;
 	}
 	if (newline && fputc('\n', f) == EOF)
@@ -28,22 +45,22 @@ static int put_words(FILE *f, const lfi_keys *k, int newline)
 	return 0;
 }
 
-static lfi_status write_file(lfi_interp *in, lfi_keys *k, const char *path,
-			     int append, int newline)
+static lfi_status write_file(lfi_interp *in, lfi_keys *k, const text_words *t,
+			     const char *path, int append, int newline)
 {
 	FILE *f = fopen(path, append ? "a" : "w");
 	if (!f) {
-		lfi_keys_error(in, k, "file", "cannot open \"%s\": %s", path, strerror(errno));
+		lfi_keys_error(in, k, "file", "cannot open '%s': %s", path, strerror(errno));
 		return LFI_ERROR;
 	}
-	int rc = put_words(f, k, newline);
+	int rc = put_words(f, t, newline);
 	int err = errno;
 	if (fclose(f) != 0 && rc == 0) {
 		rc = -1;
 		err = errno;
 	}
 	if (rc != 0) {
-		lfi_keys_error(in, k, "file", "cannot write \"%s\": %s", path, strerror(err));
+		lfi_keys_error(in, k, "file", "cannot write '%s': %s", path, strerror(err));
 		return LFI_ERROR;
 	}
 	lfi_set_result(in, "");
@@ -53,7 +70,9 @@ static lfi_status write_file(lfi_interp *in, lfi_keys *k, const char *path,
 lfi_status sh_cmd_write(lfi_interp *in, int argc, char **argv, void *client)
 {
 	(void)client;
-	lfi_keys *k = lfi_keys_parse(in, argc, argv, 1, write_specs, 0, 1 << 20);
+	int keys_end;
+	text_words t = split_text(argc, argv, &keys_end);
+	lfi_keys *k = lfi_keys_parse(in, keys_end, argv, 1, write_specs, 0, 0);
 	if (!k)
 		return LFI_ERROR;
 	const char *path = NULL;
@@ -64,7 +83,7 @@ lfi_status sh_cmd_write(lfi_interp *in, int argc, char **argv, void *client)
 	if (st == LFI_OK)
 		st = lfi_keys_bool(in, k, "newline", 1, &newline);
 	if (st == LFI_OK)
-		st = write_file(in, k, path, append, newline);
+		st = write_file(in, k, &t, path, append, newline);
 	lfi_keys_free(k);
 	return st;
 }

@@ -35,16 +35,19 @@ const sh_command sh_command_table[] = {
 	  "Returns the version of bladesh, for example 0.1.0.",
 	  NULL, NULL },
 	{ "write", sh_cmd_write,
-	  "write file=PATH ?append=BOOL? ?newline=BOOL? ?TEXT ...?",
+	  "write file=PATH ?append=BOOL? ?newline=BOOL? ?--? ?TEXT ...?",
 	  "Writes the TEXT words, separated by single spaces, to the file PATH and "
 	  "returns an empty result. Use it to keep data files apart from the "
 	  "standard output, for example a gnuplot data file next to the plot "
 	  "commands that a script prints.\n\n"
+	  "The keys come first: the text starts at the first word without '=', "
+	  "or after the word --, so that it may contain '=' signs.\n\n"
 	  "append=yes adds to the end of an existing file instead of replacing "
 	  "it (default no). newline=no leaves out the newline that otherwise ends "
 	  "the text (default yes). The file is created if needed; failing to open "
 	  "or write it is an error.\n\n"
-	  "  write file=modes.dat append=yes \"$n $f\"",
+	  "  write file=modes.dat append=yes \"$n $f\"\n"
+	  "  write file=plot.gp -- set xrange \\[0:$t\\]",
 	  sh_write_keys, NULL },
 	{ NULL, NULL, NULL, NULL, NULL, NULL }
 };

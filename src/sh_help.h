@@ -16,7 +16,7 @@ int sh_help_list(lfi_interp *in, sh_buf *b);
 /* Appends the synopsis and the help text of one command. */
 int sh_help_command(const lfi_cmddef *def, sh_buf *b);
 
-/* Appends "; did you mean "a" or "b"?" when some command names are close to
+/* Appends "; did you mean 'a' or 'b'?" when some command names are close to
  * name; nothing otherwise. */
 int sh_suggest(lfi_interp *in, const char *name, sh_buf *b);
 

@@ -37,7 +37,7 @@ int sh_run_file(lfi_interp *in, const char *path)
 {
 	FILE *f = fopen(path, "rb");
 	if (!f) {
-		sh_warn("cannot open script %s: %s", path, strerror(errno));
+		sh_warn("cannot read '%s': %s", path, strerror(errno));
 		return SH_EXIT_ERROR;
 	}
 	sh_buf text = { 0 };
@@ -49,7 +49,7 @@ int sh_run_file(lfi_interp *in, const char *path)
 	}
 	if (rc != 0) {
 		sh_buf_free(&text);
-		sh_warn("cannot read script %s: %s", path, strerror(err));
+		sh_warn("cannot read '%s': %s", path, strerror(err));
 		return SH_EXIT_ERROR;
 	}
 	lfi_status st = lfi_eval(in, text.data, text.len, path, 1);

@@ -75,8 +75,8 @@ int sh_suggest(lfi_interp *in, const char *name, sh_buf *b)
 		return -1;
 	for (int i = 0; i < st.n; i++) {
 		const char *sep = i == 0 ? "" : i == st.n - 1 ? " or " : ", ";
-		if (sh_buf_puts(b, sep) != 0 || sh_buf_putc(b, '"') != 0 ||
-		    sh_buf_puts(b, st.best[i]) != 0 || sh_buf_putc(b, '"') != 0)
+		if (sh_buf_puts(b, sep) != 0 || sh_buf_putc(b, '\'') != 0 ||
+		    sh_buf_puts(b, st.best[i]) != 0 || sh_buf_putc(b, '\'') != 0)
 			return -1;
 	}
 	return sh_buf_putc(b, '?');

@@ -54,7 +54,7 @@ run cli-c-needs-argument 2 -c && grep -q -- "-c needs an argument" "$tmp/err" &&
 run cli-help-extra-word 2 --help extra && [ ! -s "$tmp/out" ] &&
 	pass cli-help-extra-word || fail cli-help-extra-word "stdout '$(oneline <"$tmp/out")'"
 run cli-missing-script 1 "$tmp/no-such-script.bsh" &&
-	grep -q "cannot open script .*no-such-script.bsh: No such file or directory" "$tmp/err" &&
+	grep -q "^bladesh: cannot read '.*no-such-script.bsh': No such file or directory" "$tmp/err" &&
 	[ ! -s "$tmp/out" ] &&
 	pass cli-missing-script || fail cli-missing-script "stderr '$(oneline <"$tmp/err")'"
 printf 'puts "$argv0|$argc|$argv"\n' >"$tmp/-dash.bsh"
