@@ -41,8 +41,77 @@ static const lfi_keyspec modes_keys[] = {
 	{ "gyroscopic", LFI_KEY_BOOL, 0, NULL, "include the gyroscopic coupling (default yes)" },
 	{ "rpm", LFI_KEY_DOUBLE, 0, NULL, "speed for this analysis (default the model's)" },
 	{ "out", LFI_KEY_STRING, 0, NULL, "- for standard output (default), none, or a file" },
+	{ "shapes", LFI_KEY_STRING, 0, NULL, "write the mode shapes of blade 1 node by node to this file (- for stdout)" },
 	{ NULL, 0, 0, NULL, NULL }
 };
+
+/* Mode shapes of blade 1: one row per node (the clamped root first), x from
+ * the root, then v, psi, phi of each mode, each mode scaled to max |v| = 1
+ * (or max |phi| = 1 for a mode without v). */
+static void shapes_print(FILE *fp, const bl_system *sys, const bl_model *m, const bl_modes *md)
+{
+	const bl_blade_dofs *bd = &sys->blades[0];
+	double *scale = malloc((size_t)md->n * sizeof *scale);
+	if (!scale)
+		return;
+	for (int j = 0; j < md->n; j++) {
+		double mv = 0, mp = 0;
+		const double *x = md->shapes + (size_t)j * (size_t)md->ndof;
+		for (int nd = 0; nd < bd->nnodes; nd++) {
+			mv = fmax(mv, fabs(x[bd->first + 3 * nd]));
+			mp = fmax(mp, fabs(x[bd->first + 3 * nd + 2]));
+		}
+		double big = mv > 1e-3 * mp ? mv : mp;
+		/* sign: the largest entry positive */
+		double at = 0;
+		for (int nd = 0; nd < bd->nnodes; nd++) {
+			double v = x[bd->first + 3 * nd + (mv > 1e-3 * mp ? 0 : 2)];
+			if (fabs(v) > fabs(at))
+				at = v;
+		}
+		scale[j] = big > 0 ? (at < 0 ? -1 : 1) / big : 1;
+	}
+	fprintf(fp, "# node x/m");
+	for (int j = 0; j < md->n; j++)
+		fprintf(fp, " v%d/1 psi%d/(1/m) phi%d/1", j + 1, j + 1, j + 1);
+	fprintf(fp, "\n0 0");
+	for (int j = 0; j < md->n; j++)
+		fprintf(fp, " 0 0 0");
+	fprintf(fp, "\n");
+	double xpos = 0;
+	for (int nd = 0; nd < bd->nnodes; nd++) {
+		xpos += nd < m->blades[0].nel ? m->blades[0].len[nd] : 0;
+		fprintf(fp, "%d %.6g", nd + 1, xpos);
+		for (int j = 0; j < md->n; j++) {
+			const double *x = md->shapes + (size_t)j * (size_t)md->ndof + bd->first + 3 * nd;
+			fprintf(fp, " %.6g %.6g %.6g", x[0] * scale[j], x[1] * scale[j], x[2] * scale[j]);
+		}
+		fprintf(fp, "\n");
+	}
+	free(scale);
+}
+
+static lfi_status shapes_output(lfi_interp *in, lfi_keys *k, const bl_system *sys, const bl_model *m,
+				const bl_modes *md)
+{
+	const char *path;
+	char err[600];
+	if (lfi_keys_string(in, k, "shapes", NULL, &path))
+		return LFI_ERROR;
+	if (!path)
+		return LFI_OK;
+	sh_afile *f = sh_afile_open(path, err, sizeof err);
+	if (!f) {
+		lfi_keys_error(in, k, "shapes", "%s", err);
+		return LFI_ERROR;
+	}
+	shapes_print(sh_afile_stream(f), sys, m, md);
+	if (sh_afile_commit(f, err, sizeof err)) {
+		lfi_error(in, "%s", err);
+		return LFI_ERROR;
+	}
+	return LFI_OK;
+}
 
 static void modes_print(lfi_interp *in, FILE *fp, const bl_modes *md, double rpm)
 {
@@ -136,7 +205,7 @@ SH_BL_CMD(sh_cmd_modes)
 		lfi_error(in, "%s", e.msg);
 		goto out;
 	}
-	if (modes_output(in, k, md, rpm) == LFI_OK)
+	if (modes_output(in, k, md, rpm) == LFI_OK && shapes_output(in, k, sys, m, md) == LFI_OK)
 		st = modes_result(in, md);
 out:
 	bl_modes_free(md);

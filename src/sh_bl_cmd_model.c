@@ -201,8 +201,8 @@ static lfi_status element_range(lfi_interp *in, lfi_keys *k, const bl_model *m, 
 	char *end;
 	e = strtoll(w, &end, 10);
 	if (*end || end == w || e < 1 || e > m->nfric) {
-		lfi_keys_error(in, k, "element", "element = '%s': expected all or 1 ... %d (the model has %d friction elements)",
-			       w, m->nfric, m->nfric);
+		lfi_keys_error(in, k, "element", "element = '%s': expected all or a number 1 ... %d (the friction elements of the model)",
+			       w, m->nfric);
 		return LFI_ERROR;
 	}
 	*lo = (int)e - 1;

@@ -20,6 +20,7 @@ static const lfi_keyspec run_keys[] = {
 	{ "record", LFI_KEY_STRING, 0, NULL, "list of signal names (default v and slip of every blade and contact)" },
 	{ "out", LFI_KEY_STRING, 0, NULL, "none (default), - for standard output, or a file" },
 	{ "max_steps", LFI_KEY_INT, 0, NULL, "limit on solver steps" },
+	{ "quiet", LFI_KEY_BOOL, 0, NULL, "no statistics line on standard error" },
 	{ NULL, 0, 0, NULL, NULL }
 };
 
@@ -155,17 +156,12 @@ static void run_report(const sh_run *r)
 		st->lin_setups, st->err_test_fails, st->nonlin_conv_fails, st->restarts, r->res.wall_s);
 }
 
-/* Writes the run's table to out (unless none). */
-static lfi_status run_output(lfi_interp *in, const sh_run *r, const char *out)
+/* Writes the run's table into the open file f (NULL: out=none). */
+static lfi_status run_output(lfi_interp *in, const sh_run *r, sh_afile *f, const char *out)
 {
-	if (strcmp(out, "none") == 0)
+	if (!f)
 		return LFI_OK;
 	char err[600];
-	sh_afile *f = sh_afile_open(out, err, sizeof err);
-	if (!f) {
-		lfi_error(in, "%s", err);
-		return LFI_ERROR;
-	}
 	int *cols = malloc((size_t)r->nsig * sizeof *cols + 1);
 	if (!cols) {
 		sh_afile_abort(f);
@@ -193,11 +189,15 @@ static lfi_status run_integrate(lfi_interp *in, sh_session *s, lfi_keys *k, cons
 	bl_run_opts o;
 	bl_run_opts_default(&o);
 	const char *out;
+	int quiet;
 	if (run_signals(in, k, sys, r) || run_options(in, k, &o, r->nsig) ||
-	    lfi_keys_string(in, k, "out", "none", &out))
+	    lfi_keys_string(in, k, "out", "none", &out) || lfi_keys_bool(in, k, "quiet", 0, &quiet))
 		return LFI_ERROR;
-	if (strcmp(out, "none") && strcmp(out, "-") && access(out, F_OK) == 0 && access(out, W_OK) != 0) {
-		lfi_keys_error(in, k, "out", "cannot write '%s': permission denied", out);
+	/* open the output first: a bad path is reported before the work */
+	sh_afile *f = NULL;
+	char err[600];
+	if (strcmp(out, "none") != 0 && !(f = sh_afile_open(out, err, sizeof err))) {
+		lfi_keys_error(in, k, "out", "%s", err);
 		return LFI_ERROR;
 	}
 	r->method = o.method;
@@ -206,7 +206,8 @@ static lfi_status run_integrate(lfi_interp *in, sh_session *s, lfi_keys *k, cons
 	int rc = bl_integrate(sys, &o, record, &c, &r->res, &e);
 	if (c.progress)
 		fprintf(stderr, "\r\033[K");
-	run_report(r);
+	if (!quiet)
+		run_report(r);
 	lfi_status st = LFI_OK;
 	if (c.oom) {
 		lfi_error(in, "run %s: out of memory after %ld samples (t = %g s); the samples so far are kept", r->name, r->nrows, r->res.t_end);
@@ -218,8 +219,10 @@ static lfi_status run_integrate(lfi_interp *in, sh_session *s, lfi_keys *k, cons
 		lfi_error(in, "run %s interrupted at t = %g s; the %ld samples so far are kept", r->name, r->res.t_end, r->nrows);
 		st = LFI_ERROR;
 	}
-	if (st == LFI_OK && run_output(in, r, out))
-		st = LFI_ERROR;
+	if (st == LFI_OK)
+		st = run_output(in, r, f, out);
+	else if (f)
+		sh_afile_abort(f);
 	(void)s;
 	return st;
 }

@@ -17,7 +17,7 @@ static void show_library(lfi_interp *in, const sh_session *s)
 	printf("\nshrouds:");
 	for (int i = 0; i < s->nshr; i++)
 		printf(" %s", s->shr[i].name);
-	printf("\nblades:");
+	printf("\nblade_definitions:");
 	for (int i = 0; i < s->nbld; i++)
 		printf(" %s", s->bld[i].name);
 	printf("\nruns:");
@@ -48,12 +48,12 @@ static void show_model(const bl_model *m)
 	       m->ring ? "ring" : "row", m->nblades, b->nel, L, b->r0);
 	printf("shroud_mass_kg: %g\nmass_matrix: %s\npitch_deg: %g\nspeed_rpm: %g\n", b->shroud.m,
 	       b->lumped ? "lumped" : "consistent", m->pitch * 180 / M_PI, m->rpm);
-	static const char *const dk[] = { "none", "ratio", "alpha-beta" };
-	printf("damping: %s", dk[m->damping.kind]);
 	if (m->damping.kind == BL_DAMP_RATIO)
-		printf(" ratio=%g", m->damping.zeta);
-	if (m->damping.kind == BL_DAMP_ALPHABETA)
-		printf(" alpha=%g beta=%g", m->damping.alpha, m->damping.beta);
+		printf("damping: ratio=%g", m->damping.zeta);
+	else if (m->damping.kind == BL_DAMP_ALPHABETA)
+		printf("damping: alpha=%g beta=%g", m->damping.alpha, m->damping.beta);
+	else
+		printf("damping: none");
 	printf("\nfriction_elements: %d\n", m->nfric);
 	char buf[160];
 	for (int k = 0; k < m->nfric; k++) {

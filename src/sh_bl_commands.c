@@ -113,22 +113,24 @@ static const sh_bl_cmd table[] = {
 	  "and normal force at contacts A and B of element K), forceB (excitation of blade B), and "
 	  "the energies ekin epot work visc fric balance.",
 	  NULL },
-	{ "modes", sh_cmd_modes, "modes ?count=N? ?scope=blade|assembly? ?gyroscopic=BOOL? ?rpm=N? ?out=-|none|PATH?",
+	{ "modes", sh_cmd_modes, "modes ?count=N? ?scope=blade|assembly? ?gyroscopic=BOOL? ?rpm=N? ?out=-|none|PATH? ?shapes=PATH?",
 	  "Modal analysis with friction off (the springs k_e stay): writes a table of the lowest count "
 	  "modes (default 6) with frequency, modal damping ratio, type (bending or torsion, from the "
 	  "share of the kinetic energy in v and psi) and that share, to standard output (default), "
 	  "to a file, or nowhere with out=none, and returns a list of {frequency type} pairs, "
 	  "frequencies in Hz. scope=blade analyses blade 1 alone. At speed the gyroscopic coupling is "
-	  "included unless gyroscopic=no. rpm= analyses at another speed than the model's.\n\n"
+	  "included unless gyroscopic=no. rpm= analyses at another speed than the model's. shapes= "
+	  "writes the mode shapes of blade 1 node by node (x from the root; v, psi and phi of each "
+	  "mode, scaled to a largest |v| of 1).\n\n"
 	  "  set f1 [lindex [lindex [modes scope=blade out=none] 0] 0]",
-	  KEYS("count", "scope", "gyroscopic", "rpm", "out") },
+	  KEYS("count", "scope", "gyroscopic", "rpm", "out", "shapes") },
 	{ "campbell", sh_cmd_campbell, "campbell rpm=LIST ?count=N? ?scope=blade|assembly?",
 	  "Prints the Campbell table: the lowest count frequencies (default 4) at each speed of the "
 	  "list.\n\n"
 	  "  campbell rpm=[range 0 400 50] scope=blade",
 	  KEYS("rpm", "count", "scope") },
 	{ "run", sh_cmd_run,
-	  "run ?name=NAME? ?duration=S? ?method=bdf|bs23? ?rtol=R? ?atol=A? ?dt=S? ?events=BOOL? ?record=LIST? ?out=none|-|PATH? ?max_steps=N?",
+	  "run ?name=NAME? ?duration=S? ?method=bdf|bs23? ?rtol=R? ?atol=A? ?dt=S? ?events=BOOL? ?record=LIST? ?out=none|-|PATH? ?max_steps=N? ?quiet=BOOL?",
 	  "Integrates the current model from rest over duration seconds (default 1) and records the "
 	  "signals of record= (see signals; default v of each shroud and each slip velocity) every dt "
 	  "seconds (default 1e-4) from the solver's interpolant. method=bdf (default) is CVODES' "
@@ -137,8 +139,10 @@ static const sh_bl_cmd table[] = {
 	  "events=yes restarts the solver where a slip velocity crosses a kink of the friction law. "
 	  "The run is kept under NAME (default run1, run2, ...) for table, stat, stats and plot, and is "
 	  "written as columns to standard output with out=- or to a file with out=PATH (atomically). "
-	  "Solver statistics go to standard error. Ctrl-C stops the run and keeps what was computed.",
-	  KEYS("name", "duration", "method", "rtol", "atol", "dt", "events", "record", "out", "max_steps") },
+	  "Solver statistics go to standard error (unless quiet=yes) and are kept for 'runs'. A solver "
+	  "failure is an error that names the time and the reason; the samples up to it are kept. "
+	  "Ctrl-C stops the run and keeps what was computed.",
+	  KEYS("name", "duration", "method", "rtol", "atol", "dt", "events", "record", "out", "max_steps", "quiet") },
 	{ "table", sh_cmd_table, "table ?run=NAME? ?signals=LIST? ?from=S? ?to=S? ?out=-|PATH?",
 	  "Writes recorded signals of a run (default the latest) as columns under a '#' header naming "
 	  "each column and its unit, to standard output (default) or atomically to a file.",

@@ -102,13 +102,21 @@ void sh_afile_abort(sh_afile *f)
 	afile_free(f);
 }
 
-/* A column header word: name/unit. */
+/* A column header word: name/unit, name/(m/s) for a compound unit. */
+static void header_word(FILE *fp, const sh_signal *s)
+{
+	if (strchr(s->unit, '/'))
+		fprintf(fp, " %s/(%s)", s->name, s->unit);
+	else
+		fprintf(fp, " %s/%s", s->name, s->unit);
+}
+
 int sh_run_write(sh_afile *f, const sh_run *r, const int *cols, int ncols, double from, double to)
 {
 	FILE *fp = f->fp;
 	fprintf(fp, "# t/s");
 	for (int c = 0; c < ncols; c++)
-		fprintf(fp, " %s/%s", r->sig[cols[c]].name, r->sig[cols[c]].unit);
+		header_word(fp, &r->sig[cols[c]]);
 	fputc('\n', fp);
 	int w = r->nsig + 1;
 	for (long i = 0; i < r->nrows; i++) {

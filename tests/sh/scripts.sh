@@ -1,0 +1,102 @@
+#!/bin/sh
+# tests/sh/scripts.sh: the example scripts and the paper's findings.
+# Each headline figure is checked against a value derived independently of
+# the script: MODEL.md's reference frequency, an analytic static limit, the
+# other integrator, and the paper's qualitative findings.
+
+bin=$(pwd)/bladesh
+tmp=$(mktemp -d "${TMPDIR:-/tmp}/bladesh-scripts.XXXXXX") || { echo "FAIL scripts-tmpdir"; exit 1; }
+trap 'rm -rf "$tmp"' EXIT
+pass() { echo "PASS $1"; }
+fail() { echo "FAIL $1: $2"; }
+
+# fig FILE NAME: the value of the headline line "NAME: value"
+fig() { awk -v n="$2:" '$1 == n { print $2; exit }' "$1"; }
+# check NAME AWK-CONDITION: passes if awk finds the condition true
+check() {
+	if awk "BEGIN { exit !($2) }" </dev/null; then pass "$1"; else fail "$1" "$2"; fi
+}
+# script NAME ARGS...: runs a script into $tmp/NAME.out, checks status 0
+script() {
+	n=$1
+	shift
+	"$bin" "$@" >"$tmp/$n.out" 2>"$tmp/$n.err"
+	rc=$?
+	[ $rc -eq 0 ] && return 0
+	fail "$n" "exit status $rc: $(tail -n 3 "$tmp/$n.err" | tr '\n' '|')"
+	return 1
+}
+
+# The reference blade: MODEL.md gives f1 = 131.65 Hz; speed stiffens.
+if script reference-blade scripts/reference-blade.bsh; then
+	o=$tmp/reference-blade.out
+	f1=$(fig "$o" f1_hz) f263=$(fig "$o" f1_263rpm_hz) f395=$(fig "$o" f1_395rpm_hz)
+	check ref-blade-f1 "$f1 > 131.64 && $f1 < 131.66"
+	check ref-blade-f1-type "\"$(fig "$o" f1_type)\" == \"bending\""
+	check ref-blade-six "\"$(fig "$o" f6_hz)\" != \"\" && $(fig "$o" f6_hz) > $(fig "$o" f5_hz)"
+	check ref-blade-stiffening "$f1 < $f263 && $f263 < $f395"
+	# Southwell: f^2 = f0^2 + S n^2 holds to first order; S from each speed agrees within 2 %.
+	check ref-blade-southwell "(($f263^2 - $f1^2) / 263.3^2) / (($f395^2 - $f1^2) / 394.95^2) > 0.98 && (($f263^2 - $f1^2) / 263.3^2) / (($f395^2 - $f1^2) / 394.95^2) < 1.02"
+fi
+
+# Static limit: one blade at rest, no friction, 15 N at 10 Hz. Far below f1,
+# the tip follows F L^3 / (3 E J_z) times the modal amplification
+# 1 / (1 - (f/f1)^2) (Hermite elements are exact for a tip load).
+cat >"$tmp/static.bsh" <<'BSH'
+reference blades=1
+excite harmonic amplitude=15 frequency=10
+run name=s duration=1 record={v1 balance work} dt=2e-4
+puts "peak_v1_m: [stat peak signal=v1 from=0.8 to=1]"
+puts "balance_J: [stat peak signal=balance]"
+puts "work_J: [stat peak signal=work]"
+BSH
+if script static "$tmp/static.bsh"; then
+	o=$tmp/static.out
+	want=$(awk 'BEGIN { J = 0.04 * 0.01^3 / 12; print 15 * 0.2^3 / (3 * 2.1e11 * J) / (1 - (10 / 131.65)^2) }')
+	check static-tip-amplitude "$(fig "$o" peak_v1_m) > 0.995 * $want && $(fig "$o" peak_v1_m) < 1.005 * $want"
+	check static-energy-balance "$(fig "$o" balance_J) < 1e-4 * $(fig "$o" work_J)"
+fi
+
+# Task 2: the paper's one number, a 30 % reduction by the friction element.
+if script task2 scripts/paper-task2.bsh; then
+	o=$tmp/task2.out
+	w=$(fig "$o" peak_v2_with_m) wo=$(fig "$o" peak_v2_without_m) r=$(fig "$o" reduction_percent)
+	check task2-element-lowers-peak "$w < $wo"
+	check task2-reduction-30 "$r > 25 && $r < 35"
+	check task2-reduction-consistent "($r - 100 * (1 - $w / $wo))^2 < 1e-12"
+fi
+
+# Task 1: friction lowers the amplitude; the d = 2 and d = 50 runs differ by
+# about 1 % at this load (slips of m/s >> 1/d, MODEL.md 7).
+if script task1 scripts/paper-task1.bsh; then
+	o=$tmp/task1.out
+	p2=$(fig "$o" peak_v2_d2_m) p50=$(fig "$o" peak_v2_d50_m) pf=$(fig "$o" peak_v2_free_m)
+	s2=$(fig "$o" max_slip_d2_mps) s50=$(fig "$o" max_slip_d50_mps)
+	check task1-friction-lowers-peak "$p2 < $pf && $p50 < $pf"
+	check task1-slip-order-m-per-s "$s2 > 0.3 && $s2 < 30"
+	check task1-d-matters-little-at-this-load "($s50 - $s2)^2 < (0.05 * $s2)^2"
+	check task1-all-window "$(fig "$o" peak_v2_all_d2_m) >= $p2"
+fi
+
+# Task 1 with the other integrator: BDF and Bogacki-Shampine agree over
+# the first 0.1 s (peak |v2| within 0.5 %).
+cat >"$tmp/both.bsh" <<'BSH'
+reference blades=2
+speed rpm=263.3
+excite harmonic amplitude=15 frequency=131.65
+run name=b duration=0.1 method=bdf record=v2 rtol=1e-7
+run name=e duration=0.1 method=bs23 record=v2 rtol=1e-5
+puts "bdf_m: [stat peak run=b signal=v2]"
+puts "bs23_m: [stat peak run=e signal=v2]"
+BSH
+if script both "$tmp/both.bsh"; then
+	b=$(fig "$tmp/both.out" bdf_m) e=$(fig "$tmp/both.out" bs23_m)
+	check task1-bdf-bs23-agree "($b - $e)^2 < (0.005 * $b)^2"
+fi
+
+# The load sweep: near breakaway d = 2 slips clearly less than d = 50.
+if script task1-load scripts/paper-task1-load.bsh duration=${LOAD_DURATION:-1}; then
+	check task1-load-ratio-at-least-2 "$(fig "$tmp/task1-load.out" max_slip_ratio_d50_over_d2) >= 2"
+	rows=$(grep -c '^[0-9]' "$tmp/task1-load.out")
+	check task1-load-table "$rows >= 8"
+fi
