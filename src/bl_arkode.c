@@ -45,6 +45,7 @@ static int ark_setup(bli_run *r, bl_err *e)
 	ARK_TRY(ERKStepSetMaxNumSteps(r->mem, 100000), "ERKStepSetMaxNumSteps");
 	if (r->o->hmax > 0)
 		ARK_TRY(ERKStepSetMaxStep(r->mem, r->o->hmax), "ERKStepSetMaxStep");
+	ARK_TRY(ERKStepSetMinStep(r->mem, bli_hmin(r->o)), "ERKStepSetMinStep");
 	return 0;
 }
 

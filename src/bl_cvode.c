@@ -134,6 +134,7 @@ static int cv_create(bli_run *r, double t0, const double *y0, bl_err *e)
 	CV_TRY(CVodeSetMaxNumSteps(r->mem, 100000), "CVodeSetMaxNumSteps");
 	if (r->o->hmax > 0)
 		CV_TRY(CVodeSetMaxStep(r->mem, r->o->hmax), "CVodeSetMaxStep");
+	CV_TRY(CVodeSetMinStep(r->mem, bli_hmin(r->o)), "CVodeSetMinStep");
 	if (cv_linear_solver(r, e))
 		return -1;
 	CV_TRY(CVodeQuadInit(r->mem, cv_quad, r->yq), "CVodeQuadInit");

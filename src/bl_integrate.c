@@ -243,7 +243,7 @@ static void fail_text(drv *d, bl_err *e, double t)
 	if (ode->bad_idx >= 0) {
 		k = ode->bad_idx;
 		d->res->bad_dof = k;
-		bli_fail(e, "state not finite at t = %.9g s: %s of dof %lld (%s)", ode->bad_t,
+		bli_fail(e, "not finite at t = %.9g s: the %s of dof %lld or its rate (%s)", ode->bad_t,
 			 k < n ? "displacement" : "velocity", (long long)(k % n), why);
 		return;
 	}
@@ -291,6 +291,7 @@ static int run_pieces(drv *d, const double *y0, bl_err *e)
 			}
 			int f = d->st->step(&d->r, &tr, e);
 			if (f == BLI_STEP_FAIL) { fail_text(d, e, tr); return -1; }
+			ode->bad_idx = -1;  /* the step succeeded: earlier trouble is gone */
 			int st = deliver_upto(d, f == BLI_STEP_TSTOP ? tb : tr, e);
 			if (st < 0) { fail_text(d, e, tr); return -1; }
 			t = (f == BLI_STEP_TSTOP) ? tb : tr;

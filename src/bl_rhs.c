@@ -167,7 +167,7 @@ int bl_ode_rhs(bl_ode *ode, double t, const double *y, double *ydot)
 	double *r = ode->r;
 	ode->nrhs++;
 	if (check_finite(ode, t, y))
-		return 1;
+		return -1;      /* the state itself is lost: unrecoverable */
 	memset(r, 0, (size_t)n * sizeof(double));
 	bli_force_add(ode, t, r);
 	for (int k = 0; k < ode->nc; k++) {
@@ -181,6 +181,16 @@ int bl_ode_rhs(bl_ode *ode, double t, const double *y, double *ydot)
 	bli_spmv(s->K, -1.0, q, r);
 	if (klu_l_solve(ode->Msym, ode->Mnum, n, 1, r, &ode->kc) != 1)
 		return -1;
+	/* a non-finite acceleration from a finite state: recoverable, the
+	   solver retries with a smaller step (and fails at its minimum step) */
+	for (int64_t k = 0; k < n; k++)
+		if (!isfinite(r[k])) {
+			if (ode->bad_idx < 0) {
+				ode->bad_idx = n + k;
+				ode->bad_t = t;
+			}
+			return 1;
+		}
 	memcpy(ydot, u, (size_t)n * sizeof(double));
 	memcpy(ydot + n, r, (size_t)n * sizeof(double));
 	return 0;

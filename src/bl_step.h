@@ -54,6 +54,12 @@ struct bli_run {
 
 /* root functions g_k = c_{rc[k]} - rv[k] from the velocities u */
 void bli_roots(const bli_run *r, const double *u, double *g);
+/* smallest step: below it the run fails instead of crawling */
+static inline double bli_hmin(const bl_run_opts *o)
+{
+	double a = o->t1 > -o->t0 ? o->t1 : -o->t0;
+	return 1e-14 * (a > 1.0 ? a : 1.0);
+}
 /* the stepper's failure text */
 int bli_sun_fail(bl_err *e, const char *what, int flag, const char *(*name)(long));
 

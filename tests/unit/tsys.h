@@ -6,9 +6,10 @@
 #include "bl_system.h"
 #include <stdlib.h>
 #include <string.h>
+#include <math.h>
 
 /* CSC copy of a dense column-major n x n matrix (zeros dropped) */
-static bl_csc *tsys_csc(int64_t n, const double *a)
+static inline bl_csc *tsys_csc(int64_t n, const double *a)
 {
 	bl_csc *c = calloc(1, sizeof *c);
 	int64_t nz = 0;
@@ -31,7 +32,7 @@ static bl_csc *tsys_csc(int64_t n, const double *a)
 	return c;
 }
 
-static void tsys_csc_free(bl_csc *c)
+static inline void tsys_csc_free(bl_csc *c)
 {
 	if (!c) return;
 	free(c->p); free(c->i); free(c->x); free(c);
@@ -39,7 +40,7 @@ static void tsys_csc_free(bl_csc *c)
 
 /* a system from dense M, B, G, K (G may be NULL); contacts and forces are
  * copied from the arrays given */
-static bl_system *tsys_new(int64_t n, const double *M, const double *B, const double *G,
+static inline bl_system *tsys_new(int64_t n, const double *M, const double *B, const double *G,
 			   const double *K, int nc, const bl_contact *c, int nf, const bl_force *f)
 {
 	bl_system *s = calloc(1, sizeof *s);
@@ -57,7 +58,7 @@ static bl_system *tsys_new(int64_t n, const double *M, const double *B, const do
 	return s;
 }
 
-static void tsys_free(bl_system *s)
+static inline void tsys_free(bl_system *s)
 {
 	if (!s) return;
 	tsys_csc_free(s->M); tsys_csc_free(s->B); tsys_csc_free(s->G); tsys_csc_free(s->K);
@@ -65,7 +66,7 @@ static void tsys_free(bl_system *s)
 }
 
 /* 1-DOF oscillator m x'' + c x' + k x = f, optionally one contact to ground */
-static bl_system *tsys_1dof(double m, double c, double k, const bl_law *law, double N,
+static inline bl_system *tsys_1dof(double m, double c, double k, const bl_law *law, double N,
 			    int nf, const bl_force *f)
 {
 	bl_contact ct;
@@ -75,7 +76,7 @@ static bl_system *tsys_1dof(double m, double c, double k, const bl_law *law, dou
 	return tsys_new(1, &m, &c, NULL, &k, law ? 1 : 0, &ct, nf, f);
 }
 
-static bl_force tsys_harmonic(int64_t dof, double F0, double freq, double phase)
+static inline bl_force tsys_harmonic(int64_t dof, double F0, double freq, double phase)
 {
 	bl_force f;
 	memset(&f, 0, sizeof f);
