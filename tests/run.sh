@@ -18,11 +18,11 @@ tmo=${TEST_TIMEOUT:-300}
 
 # count FILE: add its PASS/FAIL lines to the totals and show the failures
 count() {
-	p=$(grep -c '^PASS ' "$1")
-	f=$(grep -c '^FAIL ' "$1")
+	p=$(grep -ac '^PASS ' "$1")
+	f=$(grep -ac '^FAIL ' "$1")
 	passed=$((passed + p))
 	failed=$((failed + f))
-	grep '^FAIL ' "$1"
+	grep -a '^FAIL ' "$1"
 	return 0
 }
 
@@ -36,12 +36,12 @@ for t in build/tests/test_*; do
 	timeout "$tmo" "$t" >"$out" 2>"$log/$name.err"
 	rc=$?
 	count "$out"
-	if [ $rc -ne 0 ] && ! grep -q '^FAIL ' "$out"; then
+	if [ $rc -ne 0 ] && ! grep -aq '^FAIL ' "$out"; then
 		echo "FAIL $name: exit status $rc with no failed check"
 		tail -n 5 "$log/$name.err"
 		failed=$((failed + 1))
 	fi
-	echo "unit $name: $(grep -c '^PASS ' "$out") passed, $(grep -c '^FAIL ' "$out") failed" >&2
+	echo "unit $name: $(grep -ac '^PASS ' "$out") passed, $(grep -ac '^FAIL ' "$out") failed" >&2
 done
 
 # Golden script tests: run in tests/golden so file names in messages are short.
@@ -85,12 +85,12 @@ for t in tests/sh/*.sh; do
 	timeout "$tmo" sh "$t" >"$out" 2>"$log/sh-$name.err"
 	rc=$?
 	count "$out"
-	if [ $rc -ne 0 ] && ! grep -q '^FAIL ' "$out"; then
+	if [ $rc -ne 0 ] && ! grep -aq '^FAIL ' "$out"; then
 		echo "FAIL $name: exit status $rc with no failed check"
 		tail -n 5 "$log/sh-$name.err"
 		failed=$((failed + 1))
 	fi
-	echo "sh $name: $(grep -c '^PASS ' "$out") passed, $(grep -c '^FAIL ' "$out") failed" >&2
+	echo "sh $name: $(grep -ac '^PASS ' "$out") passed, $(grep -ac '^FAIL ' "$out") failed" >&2
 done
 
 echo "$passed passed, $failed failed"
