@@ -114,6 +114,7 @@ static void ark_stats(bli_run *r, bl_stats *s)
 	if (r->nroots > 0 && ERKStepGetNumGEvals(r->mem, &v) == ARK_SUCCESS) s->root_evals += v;
 	double h;
 	if (ERKStepGetLastStep(r->mem, &h) == ARK_SUCCESS && h != 0) s->h_last = h;
+	s->order_last = 3;
 }
 
 static int64_t ark_worst(bli_run *r)

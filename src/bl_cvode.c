@@ -135,6 +135,8 @@ static int cv_create(bli_run *r, double t0, const double *y0, bl_err *e)
 	if (r->o->hmax > 0)
 		CV_TRY(CVodeSetMaxStep(r->mem, r->o->hmax), "CVodeSetMaxStep");
 	CV_TRY(CVodeSetMinStep(r->mem, bli_hmin(r->o)), "CVodeSetMinStep");
+	if (r->o->max_order > 0)
+		CV_TRY(CVodeSetMaxOrd(r->mem, r->o->max_order), "CVodeSetMaxOrd");
 	if (cv_linear_solver(r, e))
 		return -1;
 	CV_TRY(CVodeQuadInit(r->mem, cv_quad, r->yq), "CVodeQuadInit");
@@ -190,7 +192,9 @@ static void cv_stats(bli_run *r, bl_stats *s)
 	if (CVodeGetNumNonlinSolvConvFails(r->mem, &v) == CV_SUCCESS) s->nonlin_conv_fails += v;
 	if (r->nroots > 0 && CVodeGetNumGEvals(r->mem, &v) == CV_SUCCESS) s->root_evals += v;
 	double h;
+	int q;
 	if (CVodeGetLastStep(r->mem, &h) == CV_SUCCESS && h != 0) s->h_last = h;
+	if (CVodeGetLastOrder(r->mem, &q) == CV_SUCCESS && q > 0) s->order_last = q;
 }
 
 static int64_t cv_worst(bli_run *r)

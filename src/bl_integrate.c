@@ -16,6 +16,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
+#include <stdio.h>
 #include <sundials/sundials_context.h>
 
 void bl_run_opts_default(bl_run_opts *o)
@@ -219,6 +220,8 @@ static int check_opts(const bl_run_opts *o, bl_err *e)
 		return bli_fail(e, "time span [%g, %g]: need finite t0 < t1", o->t0, o->t1);
 	if (o->method != BL_METHOD_BDF && o->method != BL_METHOD_BS23)
 		return bli_fail(e, "unknown method %d", (int)o->method);
+	if (o->max_order < 0 || o->max_order > 5)
+		return bli_fail(e, "max_order = %d must be 0 (default) or 1..5", o->max_order);
 	if (o->dt_out < 0)
 		return bli_fail(e, "output interval %g must be >= 0", o->dt_out);
 	if (o->tout)

@@ -48,6 +48,7 @@ typedef struct bl_stats {
 	long restarts;          /* solver re-initializations (edges + events) */
 	long outputs;           /* callback calls */
 	double h_last;          /* last step size */
+	int order_last;         /* method order of the last step (BDF: 1..5, BS23: 3) */
 } bl_stats;
 
 /* Energy bookkeeping at an output (J). balance closes to 0:
@@ -84,6 +85,7 @@ typedef struct bl_run_opts {
 	double atol_v;          /* absolute tolerance on q' (0: 1000 * atol) */
 	long max_steps;         /* total step limit (0: 100 million) */
 	double hmax;            /* largest step (0: no limit) */
+	int max_order;          /* BDF: highest order 1..5 (0: 5) */
 	double t0, t1;          /* time span, t1 > t0 */
 	const double *tout;     /* ntout output times, ascending, in [t0, t1]; or NULL */
 	int ntout;
