@@ -83,4 +83,13 @@ int bl_eig_sym(int n, double *K, double *M, double *w, double *V, bl_err *e);
  * {0,1} of each blade, and the friction elements' v_e). */
 double bl_bend_share(const bl_system *s, const double *Mx, const double *x);
 
+/* ---- gyroscopic modes (bl_gyro.c, bl_modal.c) ---- */
+/* The lowest nm modes of M q'' + G q' + K q = 0 by the Hermitian form
+ * (bl_gyro.c): omega (nm) ascending, X (n x nm complex, interleaved re, im).
+ * 1 if M or K is not positive definite, 0 ok, -1 error. */
+int bl_gyro_hermitian(const bl_system *s, int nm, double *omega, double *X, bl_err *e);
+/* bl_modal with the method named: 0 symmetric, 1 gyroscopic (Hermitian
+ * form, QZ if K is not positive definite), 2 gyroscopic by QZ only. */
+bl_modes *bl_modal_method(const bl_system *s, int nmodes, int method, bl_err *e);
+
 #endif

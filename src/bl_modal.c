@@ -5,11 +5,14 @@
  * x^T M x = 1. A negative eigenvalue (unstable, divergence) is reported as
  * a negative frequency -sqrt(-lambda) / 2 pi.
  *
- * Gyroscopic case: M q'' + G q' + K q = 0 in first-order form with
- * z = [q; q' / w], w a reference circular frequency that balances the blocks,
+ * Gyroscopic case, M q'' + G q' + K q = 0: with K positive definite by the
+ * Hermitian form of bl_gyro.c (eigenvalues +-i omega, only the wanted ones
+ * computed). Otherwise (a free friction element with k_e = 0, or a speed
+ * beyond divergence) in first-order form with z = [q; q' / w], w a
+ * reference circular frequency that balances the blocks,
  *   [0 I; -K/w^2 -G/w] z = mu [I 0; 0 M] z,   lambda = w mu,
- * by LAPACK dggev. K positive definite and G skew give lambda = +-i omega;
- * the eigenvalues with Im lambda > 0 are the modes, f = Im lambda / 2 pi.
+ * by LAPACK dggev; the eigenvalues with Im lambda > 0 are the modes,
+ * f = Im lambda / 2 pi (real eigenvalues, if any, are not reported).
  * Shapes: q part, scaled so that x^H M x = 1 and its largest entry is real,
  * then the real part is stored.
  *
@@ -172,10 +175,10 @@ static void first_order(const bl_system *s, double w, const double *Kd, const do
 static void normalize(const bl_system *s, double complex *x)
 {
 	int64_t n = s->n, imax = 0;
-	double *xr = malloc((size_t)n * sizeof *xr), *xi = malloc((size_t)n * sizeof *xi);
-	double *mr = calloc((size_t)n, sizeof *mr), *mi = calloc((size_t)n, sizeof *mi);
-	if (!xr || !xi || !mr || !mi)
-		goto done;
+	double *buf = calloc(4 * (size_t)n, sizeof *buf);
+	if (!buf)
+		return; /* left unscaled; classify() divides by x^H M x anyway */
+	double *xr = buf, *xi = buf + n, *mr = buf + 2 * n, *mi = buf + 3 * n;
 	for (int64_t i = 0; i < n; i++) {
 		xr[i] = creal(x[i]);
 		xi[i] = cimag(x[i]);
@@ -192,8 +195,7 @@ static void normalize(const bl_system *s, double complex *x)
 		c /= sqrt(mm);
 	for (int64_t i = 0; i < n; i++)
 		x[i] *= c;
-done:
-	free(xr); free(xi); free(mr); free(mi);
+	free(buf);
 }
 
 static int run_dggev(int N, double *A, double *Bm, double *ar, double *ai, double *be,
@@ -213,7 +215,7 @@ static int run_dggev(int N, double *A, double *Bm, double *ar, double *ai, doubl
 	return 0;
 }
 
-static bl_modes *modal_gyro(const bl_system *s, int nm, bl_err *e)
+static bl_modes *modal_qz(const bl_system *s, int nm, bl_err *e)
 {
 	int n = (int)s->n, N = 2 * n;
 	size_t NN = (size_t)N * N;
@@ -268,7 +270,43 @@ fail:
 	return NULL;
 }
 
-bl_modes *bl_modal(const bl_system *s, int nmodes, int gyroscopic, bl_err *e)
+/* Gyroscopic modes by the Hermitian form; NULL and *fallback = 1 if K or M
+ * is not positive definite. */
+static bl_modes *modal_herm(const bl_system *s, int nm, int *fallback, bl_err *e)
+{
+	int64_t n = s->n;
+	double *om = malloc((size_t)nm * sizeof *om), *X = malloc(2 * (size_t)nm * (size_t)n * sizeof *X);
+	bl_modes *md = modes_new(nm, n);
+	*fallback = 0;
+	if (!om || !X || !md) {
+		bl_fail(e, "modal analysis: out of memory");
+		goto fail;
+	}
+	int r = bl_gyro_hermitian(s, nm, om, X, e);
+	if (r) {
+		*fallback = r == 1;
+		goto fail;
+	}
+	for (int k = 0; k < nm; k++) {
+		double complex *x = (double complex *)X + (size_t)k * n;
+		normalize(s, x);
+		md->freq_hz[k] = om[k] / (2 * M_PI);
+		for (int64_t i = 0; i < n; i++)
+			md->shapes[(size_t)k * n + i] = creal(x[i]);
+		if (classify(s, md, k, x, e))
+			goto fail;
+	}
+	free(om);
+	free(X);
+	return md;
+fail:
+	free(om);
+	free(X);
+	bl_modes_free(md);
+	return NULL;
+}
+
+bl_modes *bl_modal_method(const bl_system *s, int nmodes, int method, bl_err *e)
 {
 	if (!s || !s->M || !s->K || !s->B || !s->G) {
 		bl_fail(e, "modal analysis: no assembled system");
@@ -283,5 +321,18 @@ bl_modes *bl_modal(const bl_system *s, int nmodes, int gyroscopic, bl_err *e)
 		return NULL;
 	}
 	int nm = nmodes < s->n ? nmodes : (int)s->n;
-	return gyroscopic ? modal_gyro(s, nm, e) : modal_sym(s, nm, e);
+	if (method == 0)
+		return modal_sym(s, nm, e);
+	if (method == 1) {
+		int fallback = 0;
+		bl_modes *md = modal_herm(s, nm, &fallback, e);
+		if (md || !fallback)
+			return md;
+	}
+	return modal_qz(s, nm, e);
+}
+
+bl_modes *bl_modal(const bl_system *s, int nmodes, int gyroscopic, bl_err *e)
+{
+	return bl_modal_method(s, nmodes, gyroscopic ? 1 : 0, e);
 }

@@ -234,8 +234,35 @@ static void test_orthonormal(void)
 	bl_system_free(s);
 }
 
+/* The Hermitian form and the general QZ solver agree on the couple at speed. */
+static void test_methods(void)
+{
+	bl_err e;
+	bl_model *m = bl_model_reference(2, 0, 5, &e);
+	m->rpm = 394.95;
+	bl_system *s = build(m);
+	bl_model_free(m);
+	if (!s)
+		return;
+	bl_modes *mh = bl_modal_method(s, 8, 1, &e), *mq = bl_modal_method(s, 8, 2, &e);
+	double d = INFINITY, ds = 0;
+	if (mh && mq && mh->n == 8 && mq->n == 8) {
+		d = 0;
+		for (int i = 0; i < 8; i++) {
+			d = fmax(d, fabs(mh->freq_hz[i] - mq->freq_hz[i]) / mq->freq_hz[i]);
+			ds = fmax(ds, fabs(mh->bend_share[i] - mq->bend_share[i]));
+		}
+	}
+	tlib_check(d < 1e-9, "couple at 394.95 rpm: Hermitian form = QZ (8 modes)", "max relative %.3g", d);
+	tlib_check(ds < 1e-6, "couple at 394.95 rpm: same bending shares", "max difference %.3g", ds);
+	bl_modes_free(mh);
+	bl_modes_free(mq);
+	bl_system_free(s);
+}
+
 int main(void)
 {
+	test_methods();
 	test_two_dof();
 	test_reference();
 	test_southwell();
