@@ -106,6 +106,49 @@ pid=""
 [ $got = yes ] && pass cli-streaming || fail cli-streaming "no output before the end of input"
 [ $rc = 4 ] && pass cli-stdin-exit-status || fail cli-stdin-exit-status "status $rc, want 4"
 
+# -c: commands from the command line, named "-c" in reports.
+: >"$tmp/in"
+run cli-c 0 -c 'puts [expr {6*7}]' && same "$tmp/out" '42\n' && [ ! -s "$tmp/err" ] &&
+	pass cli-c || fail cli-c "stdout '$(oneline <"$tmp/out")'"
+run cli-c-args 0 -c 'puts "$argc:$argv0:$argv"' x 'y z' && same "$tmp/out" '2:-c:x {y z}\n' &&
+	pass cli-c-args || fail cli-c-args "stdout '$(oneline <"$tmp/out")'"
+run cli-c-error 1 -c 'puts a; nosuch' && same "$tmp/out" 'a\n' &&
+	same "$tmp/err" "-c:1:9: unknown command 'nosuch'\n    puts a; nosuch\n            ^\n" &&
+	pass cli-c-error || fail cli-c-error "stderr '$(oneline <"$tmp/err")'"
+run cli-c-exit 5 -c 'puts x; exit 5' && same "$tmp/out" 'x\n' &&
+	pass cli-c-exit || fail cli-c-exit "stdout '$(oneline <"$tmp/out")'"
+
+# stdin: line numbers stay right across commands evaluated one by one.
+printf 'puts a\nproc f {} {\n  error oops\n}\n\nf\n' >"$tmp/in"
+run cli-stdin-lines 1 && same "$tmp/out" 'a\n' &&
+	same "$tmp/err" '<stdin>:3:3: oops\n      error oops\n      ^\n    called from <stdin>:6:1\n' &&
+	pass cli-stdin-lines || fail cli-stdin-lines "stderr '$(oneline <"$tmp/err")'"
+printf 'puts a\nputs {open\n' >"$tmp/in"
+run cli-stdin-incomplete 1 && same "$tmp/out" 'a\n' &&
+	same "$tmp/err" '<stdin>:2:6: missing close-brace\n    puts {open\n         ^\n' &&
+	pass cli-stdin-incomplete || fail cli-stdin-incomplete "stderr '$(oneline <"$tmp/err")'"
+printf 'puts a\nputs "x\000y"\nputs b\n' >"$tmp/in"
+run cli-stdin-nul 1 && same "$tmp/out" 'a\n' && grep -q '^<stdin>:2:8: NUL byte' "$tmp/err" &&
+	pass cli-stdin-nul || fail cli-stdin-nul "stderr '$(oneline <"$tmp/err" | tr -d '\000')'"
+
+# A line of about 1 MB, as a script file and through stdin.
+awk 'BEGIN { printf "set x {"; for (i = 0; i < 350000; i++) printf "ab "; printf "}\nputs [llength $x]\n" }' >"$tmp/huge.bsh"
+run cli-huge-script 0 "$tmp/huge.bsh" && same "$tmp/out" '350000\n' &&
+	pass cli-huge-script || fail cli-huge-script "stdout '$(oneline <"$tmp/out")'"
+cp "$tmp/huge.bsh" "$tmp/in"
+run cli-huge-stdin 0 && same "$tmp/out" '350000\n' &&
+	pass cli-huge-stdin || fail cli-huge-stdin "stdout '$(oneline <"$tmp/out")'"
+awk 'BEGIN { printf "set x {"; for (i = 0; i < 350000; i++) printf "ab "; printf "}; nosuch\n" }' >"$tmp/in"
+run cli-huge-error 1 && grep -q "^<stdin>:1:1050011: unknown command 'nosuch'" "$tmp/err" &&
+	[ "$(wc -c <"$tmp/err")" -lt 1000 ] &&
+	pass cli-huge-error || fail cli-huge-error "stderr '$(oneline <"$tmp/err")'"
+
+# write: the text goes to the file, not to stdout.
+: >"$tmp/in"
+run cli-write 0 -c "write file=$tmp/w.dat 1 2; write file=$tmp/w.dat append=yes -- a=b; puts done" &&
+	same "$tmp/out" 'done\n' && same "$tmp/w.dat" '1 2\na=b\n' &&
+	pass cli-write || fail cli-write "file '$(oneline <"$tmp/w.dat")'"
+
 # A pipe into gnuplot: the plot commands and the data go down stdout.
 if command -v gnuplot >/dev/null 2>&1; then
 	cat >"$tmp/plot.bsh" <<'EOS'
