@@ -1,0 +1,184 @@
+/* bench_task1.c: task 1 of MODEL.md section 7 (the couple, harmonic 15 N at
+ * 131.65 Hz, sigma = pi at 263.3 rpm, 1 s) with BDF and BS23 against a
+ * tight-tolerance reference, with and without kink events; peak amplitudes
+ * and slips for d = 2, d = 50 and without friction; and 1 s of a 60-blade
+ * ring with 5 and 20 elements per blade. Prints "name: value" lines, every
+ * value measured in this run. BENCH_RING_T1 shortens the ring runs. */
+#include "bl_model.h"
+#include "bl_integrate.h"
+#include "bl_friction.h"
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define NS 10001          /* v2 sampled at 10 kHz over 1 s */
+
+typedef struct {
+	int64_t dof;
+	int n;
+	double *v;
+	double peak_late;     /* max |v2| over [0.8, 1] s */
+	double slip_late;     /* max |c| over [0.8, 1] s, all contacts */
+	double slip_max;
+} rec;
+
+static int on_out(void *ctx, double t, const double *q, const double *qd, const bl_run_info *in)
+{
+	rec *r = ctx;
+	(void)qd;
+	if (r->v && r->n < NS) r->v[r->n] = q[r->dof];
+	r->n++;
+	double sl = 0;
+	for (int k = 0; k < in->ncontacts; k++) sl = fmax(sl, fabs(in->slip[k]));
+	r->slip_max = fmax(r->slip_max, sl);
+	if (t >= 0.8 - 1e-12) {
+		r->peak_late = fmax(r->peak_late, fabs(q[r->dof]));
+		r->slip_late = fmax(r->slip_late, sl);
+	}
+	return 0;
+}
+
+/* d < 0: without friction (f_s = f_d = 0, element kept) */
+static bl_system *build(int nblades, int ring, int nel, double d)
+{
+	bl_err e;
+	bl_model *m = bl_model_reference(nblades, ring, nel, &e);
+	if (!m) { fprintf(stderr, "bench: %s\n", e.msg); exit(1); }
+	m->rpm = 263.3;
+	m->exc.kind = BL_EXC_HARMONIC;
+	m->exc.F0 = 15.0;
+	m->exc.freq = 131.65;
+	m->exc.phase_given = 0;
+	for (int k = 0; k < m->nfric; k++)
+		if (bl_law_paper(&m->fric[k].law, d < 0 ? 0.0 : 0.6, d < 0 ? 0.0 : 0.3, d < 0 ? 2.0 : d, 1e-3, &e))
+			{ fprintf(stderr, "bench: %s\n", e.msg); exit(1); }
+	bl_system *s = bl_assemble(m, &e);
+	bl_model_free(m);
+	if (!s) { fprintf(stderr, "bench: %s\n", e.msg); exit(1); }
+	return s;
+}
+
+static bl_run_result run(const bl_system *s, bl_method meth, double rtol, double atol, int events,
+			 double t1, rec *r)
+{
+	bl_run_opts o;
+	bl_run_opts_default(&o);
+	o.method = meth; o.rtol = rtol; o.atol = atol; o.events = events;
+	o.t1 = t1; o.dt_out = 1e-4;
+	bl_run_result res;
+	bl_err e;
+	if (r) { r->n = 0; r->peak_late = r->slip_late = r->slip_max = 0; }
+	if (bl_integrate(s, &o, r ? on_out : NULL, r, &res, &e)) {
+		fprintf(stderr, "bench: run failed: %s\n", e.msg);
+		exit(1);
+	}
+	return res;
+}
+
+static double rel_err(const rec *a, const rec *ref)
+{
+	double pk = 0, err = 0;
+	int n = a->n < ref->n ? a->n : ref->n;
+	if (n > NS) n = NS;
+	for (int i = 0; i < n; i++) {
+		pk = fmax(pk, fabs(ref->v[i]));
+		err = fmax(err, fabs(a->v[i] - ref->v[i]));
+	}
+	return err / pk;
+}
+
+static rec new_rec(const bl_system *s)
+{
+	rec r;
+	memset(&r, 0, sizeof r);
+	r.dof = s->blades[1].shroud_v;
+	r.v = calloc(NS, sizeof(double));
+	return r;
+}
+
+int main(void)
+{
+	double rtol = 1e-3, atol = 1e-8;   /* the default accuracy class of the bench */
+	bl_system *s = build(2, 0, 5, 2.0);
+	rec ref = new_rec(s), a = new_rec(s);
+
+	bl_run_result rr = run(s, BL_METHOD_BDF, 1e-8, 1e-13, 0, 1.0, &ref);
+	printf("task1_reference_wall_s: %.3f\n", rr.wall_s);
+	printf("task1_reference_steps: %ld\n", rr.stats.steps);
+
+	/* BDF without and with events at the same tolerances */
+	bl_run_result rb0 = run(s, BL_METHOD_BDF, rtol, atol, 0, 1.0, &a);
+	double eb0 = rel_err(&a, &ref);
+	bl_run_result rb1 = run(s, BL_METHOD_BDF, rtol, atol, 1, 1.0, &a);
+	double eb1 = rel_err(&a, &ref);
+	printf("task1_bdf_noevents_wall_s: %.3f\n", rb0.wall_s);
+	printf("task1_bdf_noevents_rel_err: %.3g\n", eb0);
+	printf("task1_bdf_noevents_steps: %ld\n", rb0.stats.steps);
+	printf("task1_bdf_events_wall_s: %.3f\n", rb1.wall_s);
+	printf("task1_bdf_events_rel_err: %.3g\n", eb1);
+	printf("task1_bdf_events_steps: %ld\n", rb1.stats.steps);
+	printf("task1_bdf_events_count: %ld\n", rb1.stats.events);
+	/* the default (events off) is the one reported as task1_bdf */
+	bl_run_result rb = rb0;
+	double eb = eb0;
+	printf("task1_bdf_wall_s: %.3f\n", rb.wall_s);
+	printf("task1_bdf_rel_err: %.3g\n", eb);
+	printf("task1_steps: %ld\n", rb.stats.steps);
+	printf("task1_rhs_evals: %ld\n", rb.stats.rhs_evals);
+	printf("task1_jac_evals: %ld\n", rb.stats.jac_evals);
+	printf("task1_lin_setups: %ld\n", rb.stats.lin_setups);
+	printf("task1_err_test_fails: %ld\n", rb.stats.err_test_fails);
+	printf("task1_newton_iters: %ld\n", rb.stats.nonlin_iters);
+	printf("task1_newton_conv_fails: %ld\n", rb.stats.nonlin_conv_fails);
+	printf("task1_bdf_energy_balance_rel: %.3g\n", fabs(rb.energy.balance) / fabs(rb.energy.work));
+
+	/* BS23 at an accuracy no better than BDF's: loosen until its error is >= BDF's */
+	double rt = rtol, at = atol, es = 0;
+	bl_run_result rs;
+	for (int k = 0; k < 4; k++) {
+		rs = run(s, BL_METHOD_BS23, rt, at, 0, 1.0, &a);
+		es = rel_err(&a, &ref);
+		if (es >= eb) break;
+		rt *= 3; at *= 3;
+	}
+	printf("task1_bs23_rtol: %.3g\n", rt);
+	printf("task1_bs23_wall_s: %.3f\n", rs.wall_s);
+	printf("task1_bs23_rel_err: %.3g\n", es);
+	printf("task1_bs23_steps: %ld\n", rs.stats.steps);
+	printf("task1_bs23_rhs_evals: %ld\n", rs.stats.rhs_evals);
+	printf("task1_speedup_bdf_over_bs23: %.2f\n", rs.wall_s / rb.wall_s);
+
+	/* physics: peaks over [0.8, 1] s and slips (tight tolerance) */
+	rec p = new_rec(s);
+	printf("task1_peak_v2_d2_m: %.6g\n", ref.peak_late);
+	printf("task1_max_slip_d2_late_m_s: %.4g\n", ref.slip_late);
+	printf("task1_max_slip_d2_m_s: %.4g\n", ref.slip_max);
+	bl_system *s50 = build(2, 0, 5, 50.0);
+	run(s50, BL_METHOD_BDF, 1e-6, 1e-11, 0, 1.0, &p);
+	printf("task1_peak_v2_d50_m: %.6g\n", p.peak_late);
+	printf("task1_max_slip_d50_late_m_s: %.4g\n", p.slip_late);
+	printf("task1_max_slip_d50_m_s: %.4g\n", p.slip_max);
+	bl_system *s0 = build(2, 0, 5, -1.0);
+	run(s0, BL_METHOD_BDF, 1e-6, 1e-11, 0, 1.0, &p);
+	printf("task1_peak_v2_nofric_m: %.6g\n", p.peak_late);
+	bl_system_free(s50);
+	bl_system_free(s0);
+	bl_system_free(s);
+
+	/* 60-blade ring, 60 friction elements, task-1 magnet */
+	double tr = getenv("BENCH_RING_T1") ? atof(getenv("BENCH_RING_T1")) : 1.0;
+	int nels[2] = { 5, 20 };
+	for (int k = 0; k < 2; k++) {
+		bl_system *sr = build(60, 1, nels[k], 2.0);
+		bl_run_result q = run(sr, BL_METHOD_BDF, rtol, atol, 0, tr, NULL);
+		printf("ring60_e%d_states: %lld\n", nels[k], (long long)(2 * sr->n));
+		printf("ring60_e%d_sim_s: %g\n", nels[k], tr);
+		printf("ring60_e%d_wall_s: %.3f\n", nels[k], q.wall_s);
+		printf("ring60_e%d_steps: %ld\n", nels[k], q.stats.steps);
+		fflush(stdout);
+		bl_system_free(sr);
+	}
+	free(ref.v); free(a.v); free(p.v);
+	return 0;
+}
