@@ -42,7 +42,9 @@ typedef struct bl_blade_def {
 	bl_section *sec;        /* nel sections (a tapered blade varies them) */
 	double r0;              /* root radius, m */
 	bl_shroud shroud;       /* m = 0: no shroud */
-	int lumped;             /* 0: consistent mass (default), 1: lumped */
+	int lumped;             /* 0: consistent mass (default), 1: lumped: half of
+				 * each element's rho A l, rho J_z l, rho J_p l on v,
+				 * psi, phi of each of its nodes, no coupling */
 } bl_blade_def;
 
 /* Friction element k between blade k (contact A) and blade k+1 (contact B). */
@@ -64,7 +66,13 @@ typedef struct bl_damping_def {
 } bl_damping_def;
 
 typedef enum { BL_EXC_NONE, BL_EXC_HARMONIC, BL_EXC_PULSES, BL_EXC_TABLE } bl_exc_kind;
-/* Excitation of the whole row or ring, applied to v of each blade's shroud. */
+/* Excitation of the whole row or ring, applied to v of each blade's shroud.
+ * Blade j (0-based) gets F0 sin(2 pi f t - j sigma) with sigma = phase if
+ * phase_given, else 2 pi f pitch / omega0, and 0 (all blades in phase) at
+ * omega0 = 0; pulses are delayed by j delay (given) or j pitch / omega0
+ * (0 at rest). A table acts on every blade (tab_blade = -1) or on one
+ * (0-based), without delay. Arrays tab_t, tab_f are owned by the model
+ * (bl_model_free frees them); bl_assemble copies them into the system. */
 typedef struct bl_excitation_def {
 	bl_exc_kind kind;
 	double F0;          /* N */
@@ -85,7 +93,9 @@ typedef struct bl_model {
 	int nblades;            /* >= 1 */
 	bl_blade_def *blades;   /* nblades definitions (mistuning: they may differ) */
 	int ring;               /* 0: row (nblades-1 elements), 1: closed ring (nblades) */
-	int nfric;              /* friction elements present: 0, or as ring/row implies */
+	int nfric;              /* friction elements present: 0, or as ring/row implies
+				 * (row: nblades - 1, ring: nblades; a ring needs
+				 * nblades >= 2) */
 	bl_friction_def *fric;  /* nfric */
 	bl_damping_def damping;
 	double rpm;             /* disk speed */
@@ -98,10 +108,15 @@ typedef struct bl_model {
  * damping ratio 0.005, rpm 0, no excitation. Free with bl_model_free. */
 bl_model *bl_model_reference(int nblades, int ring, int nel, bl_err *e);
 void bl_model_free(bl_model *m);
-/* Checks every parameter; names the first bad one and the allowed range. */
+/* Checks every parameter; names the first bad one and the allowed range.
+ * Messages number blades and friction elements from 1 ("blade 2, element 3:
+ * length 0 m: must be > 0"). bl_assemble calls it first. */
 int bl_model_check(const bl_model *m, bl_err *e);
 
-/* Assembles the equations of motion at the model's speed. */
+/* Assembles the equations of motion at the model's speed. The system owns
+ * all it points to and outlives the model. Dof ordering: bl_system.h.
+ * Damping BL_DAMP_RATIO: alpha, beta of each blade from its own two lowest
+ * bending modes at rest with shroud (bl_system.alpha, beta). */
 bl_system *bl_assemble(const bl_model *m, bl_err *e);
 
 /* ---- modal analysis (friction off: contacts ignored, springs k_e kept) ---- */
@@ -117,12 +132,18 @@ typedef struct bl_modes {
 } bl_modes;
 
 /* Lowest nmodes of the system without friction. gyroscopic != 0 includes
- * G (quadratic eigenproblem in first-order form). */
+ * G (quadratic eigenproblem in first-order form). B is never in the
+ * eigenproblem: damping[] is the Rayleigh quotient x^H B x / (2 omega x^H M x).
+ * The symmetric solver reports a zero-stiffness mode (free element with
+ * k_e = 0) at 0 Hz and a divergent one at a negative frequency; the
+ * gyroscopic solver reports only oscillating modes (Im lambda > 0), so it
+ * may return fewer than nmodes (bl_modes.n). */
 bl_modes *bl_modal(const bl_system *s, int nmodes, int gyroscopic, bl_err *e);
 void bl_modes_free(bl_modes *m);
 
 /* Campbell table: for each of nrpm speeds, the lowest nmodes frequencies
- * (Hz) into out[k * nmodes + i]. */
+ * (Hz) into out[k * nmodes + i], with G (gyroscopic solver); NAN where a
+ * mode is missing. */
 int bl_campbell(const bl_model *m, const double *rpm, int nrpm, int nmodes, double *out, bl_err *e);
 
 #endif
