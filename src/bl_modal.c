@@ -316,8 +316,12 @@ bl_modes *bl_modal_method(const bl_system *s, int nmodes, int method, bl_err *e)
 		bl_fail(e, "number of modes %d: must be >= 1", nmodes);
 		return NULL;
 	}
-	if (s->n > 20000) {
-		bl_fail(e, "modal analysis: %lld dofs: dense eigensolver limited to 20000", (long long)s->n);
+	/* dense solvers: n^2 doubles (symmetric), (2n)^2 complex (gyroscopic) */
+	int64_t lim = method == 0 ? 8000 : 4000;
+	if (s->n > lim) {
+		bl_fail(e, "modal analysis: %lld dofs: the dense %s solver is limited to %lld dofs "
+			"(use fewer elements or blades)", (long long)s->n, method == 0 ? "symmetric" : "gyroscopic",
+			(long long)lim);
 		return NULL;
 	}
 	int nm = nmodes < s->n ? nmodes : (int)s->n;
