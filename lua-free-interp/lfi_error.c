@@ -129,7 +129,7 @@ static int lfi_line_of(const lfi_src *s, size_t off, size_t *lstart)
 static void lfi_show_line(lfi_buf *b, const lfi_src *s, size_t off, size_t lstart)
 {
 	size_t lend = lstart;
-	while (lend < s->len && s->text[lend] != '\n')
+	while (lend < s->len && s->text[lend] != '\n' && s->text[lend] != 0)
 		lend++;
 	size_t from = lstart, to = lend;
 	if (off > from + 100)
@@ -232,7 +232,7 @@ static int lfi_distance(const char *a, const char *b)
 const char *lfi_closest(const char *word, const char *const *names, size_t n)
 {
 	size_t len = strlen(word);
-	int limit = len <= 3 ? 1 : 2, best = 99;
+	int limit = len <= 4 ? 1 : 2, best = 99;
 	const char *pick = NULL;
 	if (len > 40)
 		return NULL;

@@ -135,7 +135,11 @@ static lfi_status lfi_cmd_range(lfi_interp *in, int argc, char **argv, void *cli
 				 argc == 4 ? argv[3] : "1", argv[1], argv[2]);
 		return LFI_ERROR;
 	}
-	double cnt = floor(q + 1e-9 * (fabs(q) > 1 ? fabs(q) : 1)) + 1;
+	/* one more value when the next one lands on TO within 1e-9 */
+	double rq = nearbyint(q), tol = 1e-9 * (fabs(b) > fabs(s) ? fabs(b) : fabs(s));
+	double cnt = (rq > q && fabs(a + rq * s - b) <= tol ? rq : floor(q)) + 1;
+	if (q < 0)
+		cnt = 1;
 	if (!(cnt <= 1e7)) {
 		lfi_error(in, "range of %.0f values is too long (limit 10000000)", cnt);
 		return LFI_ERROR;
