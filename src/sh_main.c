@@ -4,6 +4,7 @@
 #include "sh_commands.h"
 #include "sh_mdoc.h"
 #include "sh_opts.h"
+#include "sh_output.h"
 #include "sh_repl.h"
 #include "sh_run.h"
 
@@ -28,6 +29,7 @@ static lfi_interp *make_interp(const sh_opts *o)
 	lfi_interp *in = lfi_new();
 	if (!in)
 		return NULL;
+	sh_output_install(in);
 	const char *argv0 = o->mode == SH_MODE_FILE ? o->source
 			  : o->mode == SH_MODE_STRING ? "-c"
 			  : o->mode == SH_MODE_STDIN ? "-" : "bladesh";

@@ -26,7 +26,7 @@ static int slurp(FILE *f, sh_buf *b)
 static int finish(lfi_interp *in, lfi_status st)
 {
 	int rc = sh_report(in, st);
-	if (fflush(stdout) != 0 && rc == 0) {
+	if ((fflush(stdout) != 0 || ferror(stdout)) && rc == 0) {
 		sh_warn("cannot write to standard output: %s", strerror(errno));
 		rc = SH_EXIT_ERROR;
 	}

@@ -149,6 +149,18 @@ run cli-write 0 -c "write file=$tmp/w.dat 1 2; write file=$tmp/w.dat append=yes 
 	same "$tmp/out" 'done\n' && same "$tmp/w.dat" '1 2\na=b\n' &&
 	pass cli-write || fail cli-write "file '$(oneline <"$tmp/w.dat")'"
 
+# stdout and stderr interleave in the order things were written.
+"$bin" -c 'puts a; puts stderr b; puts c; nosuch' >"$tmp/both" 2>&1
+head -n 4 "$tmp/both" >"$tmp/both4"
+same "$tmp/both4" "a\nb\nc\n-c:1:32: unknown command 'nosuch'\n" &&
+	pass cli-output-order || fail cli-output-order "got '$(oneline <"$tmp/both")'"
+if [ -w /dev/full ]; then
+	"$bin" -c 'puts hello' >/dev/full 2>"$tmp/err"
+	rc=$?
+	[ $rc = 1 ] && grep -q 'cannot write to standard output' "$tmp/err" &&
+		pass cli-stdout-full || fail cli-stdout-full "status $rc, stderr '$(oneline <"$tmp/err")'"
+fi
+
 # A pipe into gnuplot: the plot commands and the data go down stdout.
 if command -v gnuplot >/dev/null 2>&1; then
 	cat >"$tmp/plot.bsh" <<'EOS'
