@@ -335,8 +335,48 @@ static void test_S0(void)
 	bl_model_free(m);
 }
 
+/* The rotation terms at the shroud node, written out by hand for the last
+ * element (l = L/5) and the shroud:
+ *   K(w) - K(0) at (psi_s, psi_s) = (S0_5 - w^2 rho J_z) 4 l / 30 - w^2 (I_xi - I_eta)
+ *   K(w) - K(0) at (v_s, v_s)     = (S0_5 - w^2 rho J_z) 36 / (30 l)
+ *   G at (phi_s, psi_s)           = w (rho J_p l / 12 + I_xi) = -G at (psi_s, phi_s)
+ * with S0_5 = rho A w^2 [(r0+L)^2 - (r0+0.9 L)^2] / 2 + m_s w^2 (r0+L). */
+static void test_rotation_terms(void)
+{
+	bl_err e;
+	bl_model *m = bl_model_reference(1, 0, 5, &e);
+	m->damping.kind = BL_DAMP_NONE;
+	bl_system *s0 = bl_assemble(m, &e);
+	m->rpm = 394.95;
+	bl_system *s1 = bl_assemble(m, &e);
+	if (!s0 || !s1) {
+		tlib_check(0, "assemble", "%s", e.msg);
+		return;
+	}
+	const bl_blade_def *b = &m->blades[0];
+	double w = 394.95 * M_PI / 30, l = L / 5, r0 = b->r0, A = b->sec[0].A, Jz = b->sec[0].Jz, Jp = b->sec[0].Jp;
+	double S0 = RHO * A * w * w * ((r0 + L) * (r0 + L) - (r0 + 0.9 * L) * (r0 + 0.9 * L)) / 2 +
+		    b->shroud.m * w * w * (r0 + L);
+	int64_t v = s1->blades[0].shroud_v, psi = v + 1, phi = v + 2;
+	tlib_close(bl_csc_get(s1->K, psi, psi) - bl_csc_get(s0->K, psi, psi),
+		   (S0 - w * w * RHO * Jz) * 4 * l / 30 - w * w * (b->shroud.Ixi - b->shroud.Ieta), 1e-9, 0,
+		   "shroud psi: centrifugal stiffening, spin softening of beam and shroud");
+	tlib_close(bl_csc_get(s1->K, v, v) - bl_csc_get(s0->K, v, v), (S0 - w * w * RHO * Jz) * 36 / (30 * l), 1e-9, 0,
+		   "shroud v: centrifugal stiffening of the last element");
+	tlib_close(bl_csc_get(s1->G, phi, psi), w * (RHO * Jp * l / 12 + b->shroud.Ixi), 1e-12, 0,
+		   "G(phi_s, psi_s) = w (rho J_p l/12 + I_xi)");
+	tlib_close(bl_csc_get(s1->G, psi, phi), -w * (RHO * Jp * l / 12 + b->shroud.Ixi), 1e-12, 0,
+		   "G(psi_s, phi_s) = -G(phi_s, psi_s)");
+	tlib_close(bl_csc_get(s1->M, psi, psi) - bl_csc_get(s1->M, psi - 3, psi - 3) / 2,
+		   b->shroud.Izeta, 1e-9, 0, "M(psi_s): half an interior node's plus I_zeta");
+	bl_system_free(s0);
+	bl_system_free(s1);
+	bl_model_free(m);
+}
+
 int main(void)
 {
+	test_rotation_terms();
 	test_bending(0.01, "reference section h = 0.01", 1e-2);
 	test_bending(0.001, "thin section h = 0.001", 1e-4);
 	test_torsion();
