@@ -12,7 +12,8 @@
  * reference circular frequency that balances the blocks,
  *   [0 I; -K/w^2 -G/w] z = mu [I 0; 0 M] z,   lambda = w mu,
  * by LAPACK dggev; the eigenvalues with Im lambda > 0 are the modes,
- * f = Im lambda / 2 pi (real eigenvalues, if any, are not reported).
+ * f = Im lambda / 2 pi; a double eigenvalue 0 (a free element, k_e = 0)
+ * is one mode at 0 Hz; other real eigenvalues (divergence) are not reported.
  * Shapes: q part, scaled so that x^H M x = 1 and its largest entry is real,
  * then the real part is stored.
  *
@@ -147,7 +148,7 @@ static double ref_omega(const bl_system *s)
 	return cnt ? exp(0.5 * sum / cnt) : 1.0;
 }
 
-typedef struct { double im; int col; } eigref;
+typedef struct { double im; int col; int real; } eigref;
 
 static int cmp_eig(const void *a, const void *b)
 {
@@ -234,13 +235,24 @@ static bl_modes *modal_qz(const bl_system *s, int nm, bl_err *e)
 	first_order(s, w, Kd, Gd, Md, A, Bm);
 	if (run_dggev(N, A, Bm, ar, ai, be, VR, e))
 		goto fail;
-	int cnt = 0;
-	for (int j = 0; j < N; j++)
-		if (ai[j] > 0 && be[j] > 0) {
+	/* oscillating modes (Im > 0), and zero-frequency ones: a free element
+	 * (k_e = 0) gives a double real eigenvalue 0, reported once at 0 Hz */
+	int cnt = 0, nzero = 0;
+	for (int j = 0; j < N; j++) {
+		if (!(be[j] > 0))
+			continue;
+		if (ai[j] > 0) {
 			ev[cnt].im = w * ai[j] / be[j];
 			ev[cnt].col = j;
+			ev[cnt].real = 0;
+			cnt++;
+		} else if (ai[j] == 0 && fabs(ar[j] / be[j]) < 1e-7 && nzero++ % 2 == 0) {
+			ev[cnt].im = 0;
+			ev[cnt].col = j;
+			ev[cnt].real = 1;
 			cnt++;
 		}
+	}
 	qsort(ev, (size_t)cnt, sizeof *ev, cmp_eig);
 	if (nm > cnt)
 		nm = cnt;
@@ -252,7 +264,7 @@ static bl_modes *modal_qz(const bl_system *s, int nm, bl_err *e)
 	for (int k = 0; k < nm; k++) {
 		int j = ev[k].col; /* pair: columns j (real part), j+1 (imaginary) */
 		for (int i = 0; i < n; i++)
-			x[i] = VR[(size_t)j * N + i] + I * VR[(size_t)(j + 1) * N + i];
+			x[i] = VR[(size_t)j * N + i] + (ev[k].real ? 0.0 : I * VR[(size_t)(j + 1) * N + i]);
 		normalize(s, x);
 		md->freq_hz[k] = ev[k].im / (2 * M_PI);
 		for (int i = 0; i < n; i++)

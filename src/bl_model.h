@@ -136,8 +136,9 @@ typedef struct bl_modes {
  * eigenproblem: damping[] is the Rayleigh quotient x^H B x / (2 omega x^H M x).
  * The symmetric solver reports a zero-stiffness mode (free element with
  * k_e = 0) at 0 Hz and a divergent one at a negative frequency; the
- * gyroscopic solver reports only oscillating modes (Im lambda > 0), so it
- * may return fewer than nmodes (bl_modes.n). */
+ * gyroscopic solver reports the oscillating modes (Im lambda > 0) and the
+ * free ones at 0 Hz but not divergent ones, so it may return fewer than
+ * nmodes (bl_modes.n). */
 bl_modes *bl_modal(const bl_system *s, int nmodes, int gyroscopic, bl_err *e);
 void bl_modes_free(bl_modes *m);
 

@@ -260,8 +260,27 @@ static void test_methods(void)
 	bl_system_free(s);
 }
 
+/* Free elements (k_e = 0) at speed: K is singular, so the gyroscopic
+ * solver takes the QZ path; the two free elements of a row of 3 are two
+ * modes at 0 Hz, then each blade's f1 at that speed. */
+static void test_free_elements(void)
+{
+	bl_err e;
+	bl_model *m = bl_model_reference(3, 0, 5, &e);
+	m->fric[0].ke = m->fric[1].ke = 0;
+	bl_modes *mg = modes_at(m, 263.3, 5, 1), *ms = modes_at(m, 263.3, 5, 0);
+	int ok = mg && ms && mg->n == 5;
+	for (int i = 0; ok && i < 5; i++)
+		ok &= i < 2 ? fabs(mg->freq_hz[i]) < 1e-3 : fabs(mg->freq_hz[i] - ms->freq_hz[i]) < 1e-6 * ms->freq_hz[i];
+	CHECK(ok, "k_e = 0 at 263.3 rpm: gyroscopic solver gives 2 modes at 0 Hz, then the blades' f1");
+	bl_modes_free(mg);
+	bl_modes_free(ms);
+	bl_model_free(m);
+}
+
 int main(void)
 {
+	test_free_elements();
 	test_methods();
 	test_two_dof();
 	test_reference();
