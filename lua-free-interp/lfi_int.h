@@ -236,6 +236,8 @@ int lfi_var_link(lfi_interp *in, lfi_frame *f, const char *name, lfi_frame *targ
 /* Parses a whole string: 1 integer (*i), 2 double (*d), 0 not a number. */
 int lfi_num_parse(const char *s, long long *i, double *d);
 void lfi_num_format(double x, int precision, char *buf);
+/* 1 and *out if s is an integer, or a double with an exact integer value. */
+int lfi_num_int(const char *s, long long *out);
 int lfi_bool_parse(const char *s, int *out);
 
 /* ---- expressions (lfi_expr.c) ---- */

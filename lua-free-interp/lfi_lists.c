@@ -38,14 +38,14 @@ static lfi_status lfi_get_index(lfi_interp *in, const char *s, long long n, long
 {
 	long long k = 0;
 	if (!strncmp(s, "end", 3)) {
-		if (s[3] && ((s[3] != '-' && s[3] != '+') || lfi_num_parse(s + 4, &k, &(double){0}) != 1 || s[4] == '-' || s[4] == '+')) {
+		if (s[3] && ((s[3] != '-' && s[3] != '+') || !lfi_num_int(s + 4, &k) || s[4] == '-' || s[4] == '+')) {
 			lfi_error_at_arg(in, argi, "bad index '%.50s': use an integer, end or end-N", s);
 			return LFI_ERROR;
 		}
 		*out = n - 1 + (s[3] == '-' ? -k : k);
 		return LFI_OK;
 	}
-	if (lfi_num_parse(s, &k, &(double){0}) != 1) {
+	if (!lfi_num_int(s, &k)) {
 		lfi_error_at_arg(in, argi, "bad index '%.50s': use an integer, end or end-N", s);
 		return LFI_ERROR;
 	}

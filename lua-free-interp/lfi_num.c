@@ -176,19 +176,24 @@ int lfi_get_double(lfi_interp *in, const char *s, double *out, int argi)
 
 int lfi_get_int(lfi_interp *in, const char *s, long long *out, int argi)
 {
-	long long i;
-	double d;
-	switch (lfi_num_parse(s, &i, &d)) {
-	case 1:
-		*out = i;
+	/* 2.0 or 1e3 are integers too: expr's / gives doubles */
+	if (lfi_num_int(s, out))
 		return LFI_OK;
-	case 2:
-		/* 2.0 or 1e3 are integers too: expr's / gives doubles */
-		if (d == floor(d) && fabs(d) < 9007199254740992.0) {
-			*out = (long long)d;
-			return LFI_OK;
-		}
-	}
 	lfi_error_value(in, argi, "an integer", s);
 	return LFI_ERROR;
+}
+
+int lfi_num_int(const char *s, long long *out)
+{
+	double d;
+	switch (lfi_num_parse(s, out, &d)) {
+	case 1:
+		return 1;
+	case 2:
+		if (d == floor(d) && fabs(d) < 9007199254740992.0) {
+			*out = (long long)d;
+			return 1;
+		}
+	}
+	return 0;
 }

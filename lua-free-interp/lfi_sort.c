@@ -86,11 +86,12 @@ static lfi_status lfi_cmd_lsort(lfi_interp *in, int argc, char **argv, void *cli
 	}
 	if (st == LFI_OK) {
 		qsort_r(k, (size_t)n, sizeof *k, lfi_sort_cmp, &o);
-		int m = 0;
+		int m = 0, kept = -1;
 		for (int i = 0; i < n; i++)
-			if (!unique || m == 0 || lfi_sort_cmp(&k[m - 1], &k[i], &o))
+			if (!unique || kept < 0 || lfi_sort_cmp(&k[kept], &k[i], &o)) {
 				e[m++] = k[i].s;
-			else
+				kept = i;
+			} else
 				free(k[i].s);
 		n = m;
 		lfi_buf b;

@@ -11,12 +11,11 @@
 static lfi_status lfi_str_index(lfi_interp *in, const char *s, long long n, long long *out, int argi)
 {
 	long long k = 0;
-	double d;
-	if (!strncmp(s, "end", 3) && (!s[3] || (s[3] == '-' && lfi_num_parse(s + 4, &k, &d) == 1))) {
+	if (!strncmp(s, "end", 3) && (!s[3] || (s[3] == '-' && lfi_num_int(s + 4, &k)))) {
 		*out = n - 1 - k;
 		return LFI_OK;
 	}
-	if (lfi_num_parse(s, &k, &d) != 1) {
+	if (!lfi_num_int(s, &k)) {
 		lfi_error_at_arg(in, argi, "bad index '%.50s': use an integer, end or end-N", s);
 		return LFI_ERROR;
 	}
