@@ -1,12 +1,8 @@
 /* bl_cvode.c: CVODES BDF stepper with an analytic Newton matrix.
  *
- * CVLS sees a custom SUNMatrix and a custom direct SUNLinearSolver. The linear
- * system function (CVodeSetLinSysFn) re-evaluates the friction derivatives
- * mu'(c_X) when CVLS asks for a fresh Jacobian (jok false) and records gamma;
- * the solver setup assembles A = M + gamma C' + gamma^2 K on its fixed pattern
- * and refactors it with KLU; the solve returns the solution of
- * (I - gamma J) x = b by the reduction in bl_jac.c. CVODES applies its own
- * gamma-ratio scaling of the solution between setups. The integrals of the
+ * CVLS sees the custom matrix and direct solver of bl_linsol.c (the reduced
+ * sparse Newton system, KLU). CVODES applies its own gamma-ratio scaling of
+ * the solution between setups. The integrals of the
  * energy balance are CVODES quadratures, excluded from the error test.
  */
 #include "bl_step.h"
@@ -36,46 +32,6 @@ static int cv_root(sunrealtype t, N_Vector y, sunrealtype *g, void *ud)
 	return 0;
 }
 
-static int cv_linsys(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix A, sunbooleantype jok,
-		     sunbooleantype *jcur, sunrealtype gamma, void *ud, N_Vector t1, N_Vector t2,
-		     N_Vector t3)
-{
-	bli_run *r = ud;
-	(void)t; (void)fy; (void)A; (void)t1; (void)t2; (void)t3;
-	if (!jok) {
-		bli_jac_eval(r->ode, N_VGetArrayPointer(y));
-		*jcur = SUNTRUE;
-	} else {
-		*jcur = SUNFALSE;
-	}
-	r->ode->gamma = gamma;
-	return 0;
-}
-
-/* ---- the custom matrix: a handle only; its content is the bl_ode ---- */
-static SUNMatrix_ID mat_id(SUNMatrix A) { (void)A; return SUNMATRIX_CUSTOM; }
-static void mat_destroy(SUNMatrix A) { A->content = NULL; SUNMatFreeEmpty(A); }
-
-/* ---- the custom direct linear solver ---- */
-static SUNLinearSolver_Type ls_type(SUNLinearSolver S) { (void)S; return SUNLINEARSOLVER_DIRECT; }
-static SUNLinearSolver_ID ls_id(SUNLinearSolver S) { (void)S; return SUNLINEARSOLVER_CUSTOM; }
-static int ls_init(SUNLinearSolver S) { (void)S; return SUNLS_SUCCESS; }
-static int ls_setup(SUNLinearSolver S, SUNMatrix A)
-{
-	bl_ode *ode = S->content;
-	(void)A;
-	/* a failed factorization is recoverable: CVODES retries with a smaller step */
-	return bli_newton_factor(ode, ode->gamma, NULL) ? SUNLS_LUFACT_FAIL : SUNLS_SUCCESS;
-}
-static int ls_solve(SUNLinearSolver S, SUNMatrix A, N_Vector x, N_Vector b, sunrealtype tol)
-{
-	(void)A; (void)tol;
-	return bl_ode_newton_solve(S->content, N_VGetArrayPointer(b), N_VGetArrayPointer(x))
-		? SUNLS_PACKAGE_FAIL_REC : SUNLS_SUCCESS;
-}
-static sunindextype ls_lastflag(SUNLinearSolver S) { (void)S; return 0; }
-static int ls_free(SUNLinearSolver S) { S->content = NULL; SUNLinSolFreeEmpty(S); return 0; }
-
 static const char *cv_flag_name(long f) { return CVodeGetReturnFlagName(f); }
 
 #define CV_TRY(call, what) do { int f_ = (call); if (f_ < 0) return bli_sun_fail(e, what, f_, cv_flag_name); } while (0)
@@ -94,23 +50,10 @@ static int cv_tolerances(bli_run *r, bl_err *e)
 
 static int cv_linear_solver(bli_run *r, bl_err *e)
 {
-	r->A = SUNMatNewEmpty(r->ctx);
-	r->LS = SUNLinSolNewEmpty(r->ctx);
-	if (!r->A || !r->LS)
-		return bli_fail(e, "out of memory (CVODES linear solver)");
-	r->A->content = r->ode;
-	r->A->ops->getid = mat_id;
-	r->A->ops->destroy = mat_destroy;
-	r->LS->content = r->ode;
-	r->LS->ops->gettype = ls_type;
-	r->LS->ops->getid = ls_id;
-	r->LS->ops->initialize = ls_init;
-	r->LS->ops->setup = ls_setup;
-	r->LS->ops->solve = ls_solve;
-	r->LS->ops->lastflag = ls_lastflag;
-	r->LS->ops->free = ls_free;
+	if (bli_custom_ls(r, e))
+		return -1;
 	CV_TRY(CVodeSetLinearSolver(r->mem, r->LS, r->A), "CVodeSetLinearSolver");
-	CV_TRY(CVodeSetLinSysFn(r->mem, cv_linsys), "CVodeSetLinSysFn");
+	CV_TRY(CVodeSetLinSysFn(r->mem, bli_linsys), "CVodeSetLinSysFn");
 	return 0;
 }
 

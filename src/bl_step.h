@@ -60,6 +60,10 @@ static inline double bli_hmin(const bl_run_opts *o)
 	double a = o->t1 > -o->t0 ? o->t1 : -o->t0;
 	return 1e-14 * (a > 1.0 ? a : 1.0);
 }
+/* the custom Newton matrix and solver (bl_linsol.c) into r->A, r->LS */
+int bli_custom_ls(bli_run *r, bl_err *e);
+int bli_linsys(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix A, sunbooleantype jok,
+	       sunbooleantype *jcur, sunrealtype gamma, void *ud, N_Vector t1, N_Vector t2, N_Vector t3);
 /* the stepper's failure text */
 int bli_sun_fail(bl_err *e, const char *what, int flag, const char *(*name)(long));
 

@@ -42,7 +42,7 @@ static void test_balance(bl_method meth, int events)
 	bl_run_opts_default(&o);
 	o.method = meth; o.events = events;
 	o.rtol = 1e-10; o.atol = 1e-15; o.atol_v = 1e-12;
-	o.t1 = meth == BL_METHOD_BDF ? 0.3 : 0.1;
+	o.t1 = meth == BL_METHOD_BS23 ? 0.1 : 0.3;
 	o.dt_out = 1e-4;
 	watch w = { 0 };
 	bl_run_result res;
