@@ -35,6 +35,11 @@
  *  - Bodies in braces are kept byte for byte (a backslash-newline inside
  *    braces is not replaced), so errors inside them report the exact
  *    FILE:LINE:COL of the source.
+ *  - key=value words: besides key=$v and key=[cmd], a word NAME={...}
+ *    or NAME="..." is NAME= followed by the braced (literal) or quoted
+ *    (substituted) text, so values may hold blanks and lists:
+ *    mesh freqs={100 200 300} title="run $i". (An extension of Tcl's
+ *    rules, where braces inside a bare word are ordinary characters.)
  *  - Text made at run time (eval "set $x 1", a body held in a variable)
  *    has no place in a file: its errors are reported at the command that
  *    evaluated it.

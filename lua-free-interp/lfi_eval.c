@@ -166,7 +166,9 @@ static lfi_status lfi_eval_words(lfi_interp *in, lfi_level *L, lfi_parser *p, lf
 		lfi_buf_init(&b);
 		lfi_buf_add(&b, "", 0);
 		size_t n = w.cend - w.cstart;
-		if (w.kind == LFI_W_BRACE) {
+		if (w.kind == LFI_W_KEY) /* NAME= then the braced or quoted part */
+			lfi_buf_add(&b, p->text + w.start, w.qopen - w.start);
+		if (w.kind == LFI_W_BRACE || (w.kind == LFI_W_KEY && p->text[w.qopen] == '{')) {
 			lfi_buf_add(&b, p->text + w.cstart, n);
 		} else if (lfi_subst_site(in, p->text, w.cstart, w.cend, L->site, &b) != LFI_OK) {
 			lfi_buf_free(&b);

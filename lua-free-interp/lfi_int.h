@@ -76,13 +76,17 @@ void *lfi_map_del(lfi_map *m, const char *key);
 lfi_entry **lfi_map_sorted(const lfi_map *m, size_t *n);
 
 /* ---- the parser (lfi_parse.c) ---- */
-typedef enum { LFI_W_BARE, LFI_W_QUOTE, LFI_W_BRACE } lfi_wkind;
+/* KEY: a word NAME={...} or NAME="...": the value is NAME= followed by
+ * the braced (literal) or quoted (substituted) text, so key=value
+ * arguments can hold lists: freqs={1 2 3}. */
+typedef enum { LFI_W_BARE, LFI_W_QUOTE, LFI_W_BRACE, LFI_W_KEY } lfi_wkind;
 
 /* One word of a command; offsets are into the parsed text. */
 typedef struct lfi_word {
 	lfi_wkind kind;
 	size_t start, end;   /* the whole word */
 	size_t cstart, cend; /* the content: without the quotes or braces */
+	size_t qopen;        /* LFI_W_KEY: the '{' or '"' after NAME= */
 } lfi_word;
 
 typedef struct lfi_parser {

@@ -179,6 +179,19 @@ static long lfi_scan_bare(lfi_parser *p, size_t i, int br)
 	return (long)i;
 }
 
+/* NAME={ or NAME=" at i: returns the offset of the brace or quote, or 0. */
+static size_t lfi_key_prefix(const lfi_parser *p, size_t i)
+{
+	const char *t = p->text;
+	if (!isalpha((unsigned char)t[i]) && t[i] != '_')
+		return 0;
+	while (i < p->len && (isalnum((unsigned char)t[i]) || t[i] == '_' || t[i] == '-' || t[i] == '.'))
+		i++;
+	if (i + 1 < p->len && t[i] == '=' && (t[i + 1] == '{' || t[i + 1] == '"'))
+		return i + 1;
+	return 0;
+}
+
 /* Scans the word at i (not blank, not a separator) into w. */
 static int lfi_scan_word(lfi_parser *p, size_t i, int br, lfi_word *w)
 {
@@ -191,6 +204,22 @@ static int lfi_scan_word(lfi_parser *p, size_t i, int br, lfi_word *w)
 		if (r < 0)
 			return -1;
 		w->cstart = i + 1;
+		w->cend = (size_t)r;
+		w->end = (size_t)r + 1;
+		if (!lfi_word_end(p, w->end, br))
+			return (int)lfi_parse_fail(p, w->end, c == '{' ? "extra characters after close-brace"
+									: "extra characters after close-quote");
+		return 1;
+	}
+	size_t q = lfi_key_prefix(p, i);
+	if (q) {
+		c = p->text[q];
+		r = c == '{' ? lfi_scan_brace(p, q) : lfi_scan_quote(p, q);
+		if (r < 0)
+			return -1;
+		w->kind = LFI_W_KEY;
+		w->qopen = q;
+		w->cstart = q + 1;
 		w->cend = (size_t)r;
 		w->end = (size_t)r + 1;
 		if (!lfi_word_end(p, w->end, br))
