@@ -63,6 +63,7 @@ static int ark_create(bli_run *r, double t0, const double *y0, bl_err *e)
 	if (!r->mem)
 		return bli_fail(e, "ERKStepCreate failed");
 	ARK_TRY(ERKStepSetUserData(r->mem, r), "ERKStepSetUserData");
+	ARK_TRY(ERKStepSetErrHandlerFn(r->mem, bli_err_handler, r), "ERKStepSetErrHandlerFn");
 	if (ark_setup(r, e))
 		return -1;
 	if (r->nroots > 0)

@@ -72,6 +72,7 @@ static int cv_create(bli_run *r, double t0, const double *y0, bl_err *e)
 		return bli_fail(e, "CVodeCreate failed");
 	CV_TRY(CVodeInit(r->mem, cv_rhs, t0, r->y), "CVodeInit");
 	CV_TRY(CVodeSetUserData(r->mem, r), "CVodeSetUserData");
+	CV_TRY(CVodeSetErrHandlerFn(r->mem, bli_err_handler, r), "CVodeSetErrHandlerFn");
 	if (cv_tolerances(r, e))
 		return -1;
 	CV_TRY(CVodeSetMaxNumSteps(r->mem, 100000), "CVodeSetMaxNumSteps");

@@ -42,6 +42,14 @@ int bli_sun_fail(bl_err *e, const char *what, int flag, const char *(*name)(long
 	return -1;
 }
 
+void bli_err_handler(int code, const char *module, const char *func, char *msg, void *ud)
+{
+	bli_run *r = ud;
+	(void)func;
+	if (code < 0 && r)
+		snprintf(r->sunmsg, sizeof r->sunmsg, "%s: %s", module ? module : "", msg ? msg : "");
+}
+
 void bli_roots(const bli_run *r, const double *u, double *g)
 {
 	for (int k = 0; k < r->nroots; k++)
@@ -243,6 +251,10 @@ static void fail_text(drv *d, bl_err *e, double t)
 	snprintf(why, sizeof why, "%.300s", e ? e->msg : "");
 	d->res->status = BL_RUN_FAILED;
 	d->res->t_fail = t;
+	if (d->r.sunmsg[0]) {
+		size_t l = strlen(why);
+		snprintf(why + l, sizeof why - l, "; %.200s", d->r.sunmsg);
+	}
 	if (ode->bad_idx >= 0) {
 		k = ode->bad_idx;
 		d->res->bad_dof = k;

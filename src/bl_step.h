@@ -50,7 +50,11 @@ struct bli_run {
 	int *rc;
 	double *rv;
 	long nevents;
+	char sunmsg[256];       /* last SUNDIALS error message (warnings dropped) */
 };
+
+/* SUNDIALS error handler: keeps the last error text in r->sunmsg, prints nothing */
+void bli_err_handler(int code, const char *module, const char *func, char *msg, void *ud);
 
 /* root functions g_k = c_{rc[k]} - rv[k] from the velocities u */
 void bli_roots(const bli_run *r, const double *u, double *g);
