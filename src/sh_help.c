@@ -31,21 +31,51 @@ static void measure(const lfi_cmddef *def, void *ctx)
 		st->width = n;
 }
 
+typedef struct wrap_state {
+	sh_buf *b;
+	int indent;   /* column of the synopsis */
+	int col;      /* current column */
+} wrap_state;
+
+static int pad(sh_buf *b, int n)
+{
+	for (int i = 0; i < n; i++)
+		if (sh_buf_putc(b, ' ') != 0)
+			return -1;
+	return 0;
+}
+
+/* One word of a synopsis; a word that would pass SH_HELP_WIDTH goes to a
+ * new line under the first one. */
+static int wrap_word(const char *w, size_t n, void *ctx)
+{
+	wrap_state *st = ctx;
+	if (st->col > st->indent && st->col + 1 + (int)n > SH_HELP_WIDTH) {
+		if (sh_buf_putc(st->b, '\n') != 0 || pad(st->b, st->indent) != 0)
+			return -1;
+		st->col = st->indent;
+	}
+	if (st->col > st->indent) {
+		if (sh_buf_putc(st->b, ' ') != 0)
+			return -1;
+		st->col++;
+	}
+	if (sh_buf_append(st->b, w, n) != 0)
+		return -1;
+	st->col += (int)n;
+	return 0;
+}
+
 static void list_one(const lfi_cmddef *def, void *ctx)
 {
 	list_state *st = ctx;
 	const char *args = sh_synopsis_args(def);
 	int n = (int)strlen(def->name);
-	if (sh_buf_puts(st->b, def->name) != 0)
-		st->failed = 1;
-	if (*args) {
-		for (int i = n; i < st->width + 2; i++)
-			if (sh_buf_putc(st->b, ' ') != 0)
-				st->failed = 1;
-		if (sh_buf_puts(st->b, args) != 0)
-			st->failed = 1;
-	}
-	if (sh_buf_putc(st->b, '\n') != 0)
+	wrap_state ws = { st->b, st->width + 2, st->width + 2 };
+	if (sh_buf_puts(st->b, def->name) != 0 ||
+	    (*args && (pad(st->b, ws.indent - n) != 0 ||
+		       sh_text_words(args, strlen(args), wrap_word, &ws) != 0)) ||
+	    sh_buf_putc(st->b, '\n') != 0)
 		st->failed = 1;
 }
 

@@ -199,6 +199,29 @@ static void test_table(lfi_interp *in)
 		  "synopsis-args");
 }
 
+static void test_listing(lfi_interp *in)
+{
+	sh_buf b = { 0 };
+	CHECK(sh_help_list(in, &b) == 0 && b.data, "list-ok");
+	int longest = 0, names = 0, cont_ok = 1;
+	for (char *line = b.data; line && *line;) {
+		char *nl = strchr(line, '\n');
+		int n = nl ? (int)(nl - line) : (int)strlen(line);
+		if (n > longest)
+			longest = n;
+		if (*line != ' ')
+			names++;
+		else if (strncmp(line, "                  ", 8) != 0)
+			cont_ok = 0;
+		line = nl ? nl + 1 : NULL;
+	}
+	tlib_check(longest <= SH_HELP_WIDTH, "list-wrapped", "longest line %d", longest);
+	CHECK(cont_ok, "list-continuations-indented");
+	CHECK(names >= 5 && strstr(b.data, "\nwrite ") && strncmp(b.data, "append", 6) == 0,
+	      "list-sorted-names");
+	sh_buf_free(&b);
+}
+
 static int parse(int argc, const char *const *words, sh_opts *o)
 {
 	return sh_opts_parse(argc, (char **)words, o);
@@ -241,6 +264,7 @@ int main(void)
 		test_completion(in);
 		test_suggest(in);
 		test_table(in);
+		test_listing(in);
 	}
 	if (in)
 		lfi_free(in);
