@@ -100,6 +100,7 @@ static rec new_rec(const bl_system *s)
 int main(void)
 {
 	double rtol = 1e-3, atol = 1e-8;   /* the default accuracy class of the bench */
+	setvbuf(stdout, NULL, _IOLBF, 0);
 	bl_system *s = build(2, 0, 5, 2.0);
 	rec ref = new_rec(s), a = new_rec(s);
 
