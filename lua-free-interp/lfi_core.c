@@ -246,20 +246,42 @@ static lfi_status lfi_cmd_puts(lfi_interp *in, int argc, char **argv, void *clie
 	}
 	if (i != argc - 1)
 		return lfi_wrong_args(in, argv);
-	lfi_write(in, err, argv[i], strlen(argv[i]));
-	if (nl)
-		lfi_write(in, err, "\n", 1);
+	if (!nl) {
+		lfi_write(in, err, argv[i], strlen(argv[i]));
+		return LFI_OK;
+	}
+	/* one write per line, so a host sees whole lines */
+	lfi_buf b;
+	lfi_buf_init(&b);
+	lfi_buf_adds(&b, argv[i]);
+	lfi_buf_addc(&b, '\n');
+	if (b.err) {
+		lfi_buf_fail(in, &b);
+		lfi_buf_free(&b);
+		return LFI_ERROR;
+	}
+	lfi_write(in, err, b.s, b.len);
+	lfi_buf_free(&b);
 	return LFI_OK;
 }
 
 static lfi_status lfi_cmd_echo(lfi_interp *in, int argc, char **argv, void *client)
 {
-	char *s = lfi_join_args(in, argc, argv, 1);
-	if (!s)
+	lfi_buf b;
+	lfi_buf_init(&b);
+	for (int i = 1; i < argc; i++) {
+		lfi_buf_adds(&b, argv[i]);
+		lfi_buf_addc(&b, i < argc - 1 ? ' ' : '\n');
+	}
+	if (argc == 1)
+		lfi_buf_addc(&b, '\n');
+	if (b.err) {
+		lfi_buf_fail(in, &b);
+		lfi_buf_free(&b);
 		return LFI_ERROR;
-	lfi_write(in, 0, s, strlen(s));
-	lfi_write(in, 0, "\n", 1);
-	free(s);
+	}
+	lfi_write(in, 0, b.s, b.len); /* one write: the whole line */
+	lfi_buf_free(&b);
 	return LFI_OK;
 }
 

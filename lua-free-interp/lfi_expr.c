@@ -818,8 +818,9 @@ static lfi_status lfi_cmd_expr(lfi_interp *in, int argc, char **argv, void *clie
 			lfi_buf_adds(&b, argv[i]);
 		}
 		if (b.err) {
+			lfi_buf_fail(in, &b);
 			lfi_buf_free(&b);
-			return lfi_buf_fail(in, &b);
+			return LFI_ERROR;
 		}
 		st = lfi_expr_eval(in, b.s, -1, &v);
 		lfi_buf_free(&b);

@@ -147,8 +147,9 @@ static lfi_status lfi_cmd_format(lfi_interp *in, int argc, char **argv, void *cl
 			break;
 	}
 	if (b.err) {
+		lfi_buf_fail(in, &b);
 		lfi_buf_free(&b);
-		return lfi_buf_fail(in, &b);
+		return LFI_ERROR;
 	}
 	lfi_buf_free(&in->result);
 	in->result = b;

@@ -15,8 +15,9 @@ static lfi_status lfi_result_list(lfi_interp *in, int n, char *const *e)
 	for (int i = 0; i < n; i++)
 		lfi_list_append(&b, e[i], strlen(e[i]));
 	if (b.err) {
+		lfi_buf_fail(in, &b);
 		lfi_buf_free(&b);
-		return lfi_buf_fail(in, &b);
+		return LFI_ERROR;
 	}
 	lfi_buf_free(&in->result);
 	in->result = b;
@@ -225,8 +226,9 @@ static lfi_status lfi_cmd_join(lfi_interp *in, int argc, char **argv, void *clie
 	}
 	lfi_list_free(e, n);
 	if (b.err) {
+		lfi_buf_fail(in, &b);
 		lfi_buf_free(&b);
-		return lfi_buf_fail(in, &b);
+		return LFI_ERROR;
 	}
 	lfi_buf_free(&in->result);
 	in->result = b;
@@ -270,8 +272,9 @@ static lfi_status lfi_cmd_split(lfi_interp *in, int argc, char **argv, void *cli
 			lfi_buf_adds(&b, "{}");
 	}
 	if (b.err) {
+		lfi_buf_fail(in, &b);
 		lfi_buf_free(&b);
-		return lfi_buf_fail(in, &b);
+		return LFI_ERROR;
 	}
 	lfi_buf_free(&in->result);
 	in->result = b;
@@ -297,8 +300,9 @@ static lfi_status lfi_cmd_concat(lfi_interp *in, int argc, char **argv, void *cl
 		lfi_buf_add(&b, s, n);
 	}
 	if (b.err) {
+		lfi_buf_fail(in, &b);
 		lfi_buf_free(&b);
-		return lfi_buf_fail(in, &b);
+		return LFI_ERROR;
 	}
 	lfi_buf_free(&in->result);
 	in->result = b;

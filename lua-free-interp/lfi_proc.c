@@ -249,8 +249,9 @@ static lfi_status lfi_cmd_uplevel(lfi_interp *in, int argc, char **argv, void *c
 		lfi_buf_adds(&b, argv[k]);
 	}
 	if (b.err) {
+		lfi_buf_fail(in, &b);
 		lfi_buf_free(&b);
-		return lfi_buf_fail(in, &b);
+		return LFI_ERROR;
 	}
 	lfi_site site = argc - i == 1 ? lfi_arg_site(in, i) : (lfi_site){NULL, 0};
 	lfi_frame *saved = in->frame;

@@ -163,8 +163,9 @@ static lfi_status lfi_cmd_range(lfi_interp *in, int argc, char **argv, void *cli
 		lfi_buf_adds(&r, lfi_format_double(in, x, buf));
 	}
 	if (r.err) {
+		lfi_buf_fail(in, &r);
 		lfi_buf_free(&r);
-		return lfi_buf_fail(in, &r);
+		return LFI_ERROR;
 	}
 	lfi_buf_free(&in->result);
 	in->result = r;
