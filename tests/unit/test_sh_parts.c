@@ -203,22 +203,30 @@ static void test_listing(lfi_interp *in)
 {
 	sh_buf b = { 0 };
 	CHECK(sh_help_list(in, &b) == 0 && b.data, "list-ok");
-	int longest = 0, names = 0, cont_ok = 1;
+	int longest = 0, names = 0, cont_ok = 1, sorted = 1;
+	const char *prev = NULL;
 	for (char *line = b.data; line && *line;) {
 		char *nl = strchr(line, '\n');
 		int n = nl ? (int)(nl - line) : (int)strlen(line);
 		if (n > longest)
 			longest = n;
-		if (*line != ' ')
+		if (*line != ' ') {
 			names++;
-		else if (strncmp(line, "                  ", 8) != 0)
+			size_t a = prev ? strcspn(prev, " \n") : 0, c = strcspn(line, " \n");
+			int cmp = prev ? strncmp(prev, line, a < c ? a : c) : -1;
+			if (cmp > 0 || (cmp == 0 && a >= c))
+				sorted = 0;
+			prev = line;
+		} else if (strncmp(line, "        ", 8) != 0) {
 			cont_ok = 0;
+		}
 		line = nl ? nl + 1 : NULL;
 	}
+	CHECK(sorted, "list-sorted");
 	tlib_check(longest <= SH_HELP_WIDTH, "list-wrapped", "longest line %d", longest);
 	CHECK(cont_ok, "list-continuations-indented");
-	CHECK(names >= 5 && strstr(b.data, "\nwrite ") && strncmp(b.data, "append", 6) == 0,
-	      "list-sorted-names");
+	CHECK(names >= 5 && strstr(b.data, "\nwrite ") && strstr(b.data, "\nhelp "),
+	      "list-has-names");
 	sh_buf_free(&b);
 }
 
