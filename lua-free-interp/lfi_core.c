@@ -219,9 +219,11 @@ static lfi_status lfi_cmd_info(lfi_interp *in, int argc, char **argv, void *clie
 		lfi_set_result_int(in, lfi_complete(argv[2], strlen(argv[2])));
 		return LFI_OK;
 	}
-	if (argc >= 2 && strstr(" exists commands procs vars globals body args level complete ", sub) &&
-	    *sub && !strchr(sub, ' '))
-		return lfi_wrong_args(in, argv);
+	static const char *const opts[] = {"args", "body", "commands", "complete", "exists",
+					   "globals", "level", "procs", "vars", NULL};
+	for (int k = 0; opts[k]; k++)
+		if (!strcmp(sub, opts[k]))
+			return lfi_wrong_args(in, argv);
 	lfi_error_at_arg(in, 1, "unknown info option '%.100s'; valid options: args, body, commands, "
 				"complete, exists, globals, level, procs, vars", sub);
 	return LFI_ERROR;

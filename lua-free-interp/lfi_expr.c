@@ -30,7 +30,6 @@ typedef struct lfi_ex {
 	lfi_site site;
 	int argi;   /* errors point at this word */
 	int noeval; /* parsing a skipped operand */
-	int depth;
 	int failed;
 } lfi_ex;
 
@@ -357,7 +356,7 @@ static int lfi_ex_truth(lfi_ex *x, const lfi_value *v, int *out);
 static int lfi_ex_unary(lfi_ex *x, lfi_value *v)
 {
 	lfi_ex_space(x);
-	if (++x->depth > LFI_MAX_NEST)
+	if (++x->in->expr_depth > LFI_MAX_NEST)
 		return lfi_ex_fail(x, "expression nested too deeply");
 	char c = x->pos < x->n ? x->s[x->pos] : 0;
 	int r;
@@ -383,7 +382,7 @@ static int lfi_ex_unary(lfi_ex *x, lfi_value *v)
 				lfi_val_int(v, c == '-' ? -a.i : a.i);
 		}
 		lfi_value_free(&a);
-		x->depth--;
+		x->in->expr_depth--;
 		return r;
 	}
 	if (lfi_ex_primary(x, v) < 0)
@@ -402,7 +401,7 @@ static int lfi_ex_unary(lfi_ex *x, lfi_value *v)
 		if (r < 0)
 			return -1;
 	}
-	x->depth--;
+	x->in->expr_depth--;
 	return 0;
 }
 
@@ -470,7 +469,7 @@ static int lfi_ex_binary(lfi_ex *x, int minprec, lfi_value *v)
 
 static int lfi_ex_ternary(lfi_ex *x, lfi_value *v)
 {
-	if (++x->depth > LFI_MAX_NEST)
+	if (++x->in->expr_depth > LFI_MAX_NEST)
 		return lfi_ex_fail(x, "expression nested too deeply");
 	if (lfi_ex_binary(x, 1, v) < 0)
 		return -1;
@@ -504,14 +503,19 @@ static int lfi_ex_ternary(lfi_ex *x, lfi_value *v)
 		*v = t ? a : b;
 		lfi_value_free(t ? &b : &a);
 	}
-	x->depth--;
+	x->in->expr_depth--;
 	return 0;
 }
 
 lfi_status lfi_expr_eval(lfi_interp *in, const char *s, int argi, lfi_value *out)
 {
-	lfi_ex x = {in, s, strlen(s), 0, lfi_arg_site(in, argi), argi, 0, 0, 0};
-	if (lfi_ex_ternary(&x, out) < 0)
+	/* the nesting limit counts all expressions being evaluated (an
+	 * operand [cmd] may hold another), so the C stack stays bounded */
+	int saved = in->expr_depth;
+	lfi_ex x = {in, s, strlen(s), 0, lfi_arg_site(in, argi), argi, 0, 0};
+	int r = lfi_ex_ternary(&x, out);
+	in->expr_depth = saved;
+	if (r < 0)
 		return LFI_ERROR;
 	lfi_ex_space(&x);
 	if (x.pos < x.n) {
@@ -525,7 +529,7 @@ lfi_status lfi_expr_eval(lfi_interp *in, const char *s, int argi, lfi_value *out
 lfi_status lfi_expr_bool(lfi_interp *in, const char *s, int argi, int *out)
 {
 	lfi_value v;
-	lfi_ex x = {in, s, strlen(s), 0, {NULL, 0}, argi, 0, 0, 0};
+	lfi_ex x = {in, s, strlen(s), 0, {NULL, 0}, argi, 0, 0};
 	if (lfi_expr_eval(in, s, argi, &v))
 		return LFI_ERROR;
 	int r = lfi_ex_truth(&x, &v, out);

@@ -190,6 +190,7 @@ struct lfi_interp {
 	lfi_frame *frame;
 	lfi_level *level;
 	int depth;
+	int expr_depth;        /* nesting of all active expressions */
 	lfi_buf result;
 	/* the last error */
 	lfi_buf err_msg;
