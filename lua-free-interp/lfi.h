@@ -224,9 +224,9 @@ lfi_status lfi_keys_bool(lfi_interp *in, lfi_keys *k, const char *name, int dflt
 /* *out is malloc'd (free it); *n its length; absent gives *out = NULL, *n = 0. */
 lfi_status lfi_keys_list(lfi_interp *in, lfi_keys *k, const char *name, double **out, int *n);
 
-/* Reports an error at the word of key name (for range checks by the host).
- * The message is prefixed "key 'NAME': ", as the typed getters do:
- * lfi_keys_error(in, k, "elements", "must be at least 1, got %lld", n). */
+/* Reports an error at the word of key name (for range checks by the host);
+ * at the command word if the key was not given. The message is used as
+ * is, so name the key in it: "elements = 0: must be 1 ... 100000". */
 void lfi_keys_error(lfi_interp *in, lfi_keys *k, const char *name, const char *fmt, ...) __attribute__((format(printf, 4, 5)));
 
 #endif

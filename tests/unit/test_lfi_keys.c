@@ -33,7 +33,7 @@ static lfi_status cmd_mesh(lfi_interp *in, int argc, char **argv, void *client)
 	    !lfi_keys_enum(in, k, "method", 0, &m) && !lfi_keys_bool(in, k, "verbose", 0, &v) &&
 	    !lfi_keys_string(in, k, "name", "none", &name) && !lfi_keys_list(in, k, "freqs", &fr, &nf)) {
 		if (n < 1)
-			lfi_keys_error(in, k, "elements", "must be at least 1, got %lld", n);
+			lfi_keys_error(in, k, "elements", "elements = %lld: must be at least 1", n);
 		else {
 			char buf[32];
 			lfi_set_resultf(in, "len=%s n=%lld m=%d v=%d name=%s nf=%d f0=%g pos=%s has=%d", lfi_format_double(in, len, buf),
@@ -126,7 +126,7 @@ static void test_errors(void)
 	  "bad bool");
 	T("mesh length=1 freqs={1 x}", "ERR: key 'freqs': element 2: expected a number, got 'x'", "bad list element");
 	T("mesh length=1 freqs=\"1 {2\"", "ERR: key 'freqs': expected a list of numbers, got '1 {2'", "bad list");
-	T("mesh length=1 elements=0", "ERR: key 'elements': must be at least 1, got 0", "host range check");
+	T("mesh length=1 elements=0", "ERR: elements = 0: must be at least 1", "host range check");
 	T("mesh a b length=1", "ERR: too many positional arguments for mesh: at most 1, got 'b'", "too many positional");
 	T("twopos a", "ERR: twopos needs at least 2 positional arguments, got 1", "too few positional");
 	T("twopos a b c d", "ERR: too many positional arguments for twopos: at most 3, got 'd'", "too many positional 2");
@@ -143,7 +143,7 @@ static void test_locations(void)
 	  "duplicate at second word");
 	R("mesh x", "ERR: k.bsh:1:1: missing required key 'length' for mesh\n    mesh x\n    ^", "missing at command");
 	R("proc m {} {\n  mesh length=1 elements=0\n}\nm",
-	  "ERR: k.bsh:2:17: key 'elements': must be at least 1, got 0\n      mesh length=1 elements=0\n                    ^\n    called from k.bsh:4:1",
+	  "ERR: k.bsh:2:17: elements = 0: must be at least 1\n      mesh length=1 elements=0\n                    ^\n    called from k.bsh:4:1",
 	  "host error in proc at key word");
 }
 
