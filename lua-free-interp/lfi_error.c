@@ -125,11 +125,26 @@ static int lfi_line_of(const lfi_src *s, size_t off, size_t *lstart)
 	return line;
 }
 
+/* Appends text, with a NUL or an invalid UTF-8 byte shown as U+FFFD so
+ * that the report itself is valid text. */
+static void lfi_show_text(lfi_buf *b, const char *t, size_t n)
+{
+	size_t i = 0;
+	while (i < n) {
+		size_t k = (size_t)lfi_utf8_len(t + i, n - i);
+		if (t[i] == 0 || lfi_utf8_check(t + i, k) != k)
+			lfi_buf_adds(b, "\xef\xbf\xbd");
+		else
+			lfi_buf_add(b, t + i, k);
+		i += k;
+	}
+}
+
 /* Appends the source line around off and a caret under it. */
 static void lfi_show_line(lfi_buf *b, const lfi_src *s, size_t off, size_t lstart)
 {
 	size_t lend = lstart;
-	while (lend < s->len && s->text[lend] != '\n' && s->text[lend] != 0)
+	while (lend < s->len && s->text[lend] != '\n')
 		lend++;
 	size_t from = lstart, to = lend;
 	if (off > from + 100)
@@ -142,7 +157,7 @@ static void lfi_show_line(lfi_buf *b, const lfi_src *s, size_t off, size_t lstar
 		to++;
 	const char *pre = from > lstart ? "..." : "";
 	lfi_buf_printf(b, "\n    %s", pre);
-	lfi_buf_add(b, s->text + from, to - from);
+	lfi_show_text(b, s->text + from, to - from);
 	lfi_buf_adds(b, to < lend ? "...\n    " : "\n    ");
 	lfi_buf_adds(b, *pre ? "   " : "");
 	for (size_t i = from; i < off && i < to; i++) {

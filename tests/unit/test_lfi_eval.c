@@ -188,9 +188,9 @@ static void test_limits(void)
 	T("string repeat abc 100000000", "ERR: string repeat: result too long (limit 256 MiB)", "value size limit");
 	const char nul[] = "set a 1\nset b x\0y\n";
 	{ const char *got_ = evn(nul, sizeof nul - 1); CHECK_STR(got_, "ERR: NUL byte in script", "NUL byte"); }
-	CHECK_STR(lfi_error_report(I), "t.bsh:2:8: NUL byte in script\n    set b x\n           ^", "NUL byte position");
+	CHECK_STR(lfi_error_report(I), "t.bsh:2:8: NUL byte in script\n    set b x\xef\xbf\xbdy\n           ^", "NUL byte position");
 	T("set a 1\nset b \xff\n", "ERR: invalid UTF-8 byte 0xff", "invalid UTF-8");
-	CHECK_STR(lfi_error_report(I), "t.bsh:2:7: invalid UTF-8 byte 0xff\n    set b \xff\n          ^", "invalid UTF-8 position");
+	CHECK_STR(lfi_error_report(I), "t.bsh:2:7: invalid UTF-8 byte 0xff\n    set b \xef\xbf\xbd\n          ^", "invalid UTF-8 position");
 	T("set a \xc3(", "ERR: invalid UTF-8 byte 0xc3", "truncated UTF-8");
 	T("set a \xe2\x82\xac", "\xe2\x82\xac", "valid UTF-8");
 	char *deep = malloc(5000);
