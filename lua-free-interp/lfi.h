@@ -225,8 +225,9 @@ lfi_status lfi_keys_bool(lfi_interp *in, lfi_keys *k, const char *name, int dflt
 lfi_status lfi_keys_list(lfi_interp *in, lfi_keys *k, const char *name, double **out, int *n);
 
 /* Reports an error at the word of key name (for range checks by the host);
- * at the command word if the key was not given. The message is used as
- * is, so name the key in it: "elements = 0: must be 1 ... 100000". */
+ * at the command word if the key was not given. The message is prefixed
+ * "key 'NAME': ", as the typed getters do:
+ * lfi_keys_error(in, k, "elements", "must be at least 1, got %lld", n). */
 void lfi_keys_error(lfi_interp *in, lfi_keys *k, const char *name, const char *fmt, ...) __attribute__((format(printf, 4, 5)));
 
 #endif

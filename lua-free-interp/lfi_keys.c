@@ -368,6 +368,6 @@ void lfi_keys_error(lfi_interp *in, lfi_keys *k, const char *name, const char *f
 	va_start(ap, fmt);
 	lfi_buf_vprintf(&b, fmt, ap);
 	va_end(ap);
-	lfi_error_at_arg(in, s >= 0 ? k->argi[s] : -1, "%s", lfi_buf_str(&b));
+	lfi_error_at_arg(in, s >= 0 ? k->argi[s] : -1, "key '%s': %s", name, lfi_buf_str(&b));
 	lfi_buf_free(&b);
 }

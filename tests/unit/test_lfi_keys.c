@@ -126,7 +126,7 @@ static void test_errors(void)
 	  "bad bool");
 	T("mesh length=1 freqs={1 x}", "ERR: key 'freqs': element 2: expected a number, got 'x'", "bad list element");
 	T("mesh length=1 freqs=\"1 {2\"", "ERR: key 'freqs': expected a list of numbers, got '1 {2'", "bad list");
-	T("mesh length=1 elements=0", "ERR: elements = 0: must be at least 1", "host range check");
+	T("mesh length=1 elements=0", "ERR: key 'elements': elements = 0: must be at least 1", "host range check");
 	T("mesh a b length=1", "ERR: too many positional arguments for mesh: at most 1, got 'b'", "too many positional");
 	T("twopos a", "ERR: twopos needs at least 2 positional arguments, got 1", "too few positional");
 	T("twopos a b c d", "ERR: too many positional arguments for twopos: at most 3, got 'd'", "too many positional 2");
@@ -143,7 +143,7 @@ static void test_locations(void)
 	  "duplicate at second word");
 	R("mesh x", "ERR: k.bsh:1:1: missing required key 'length' for mesh\n    mesh x\n    ^", "missing at command");
 	R("proc m {} {\n  mesh length=1 elements=0\n}\nm",
-	  "ERR: k.bsh:2:17: elements = 0: must be at least 1\n      mesh length=1 elements=0\n                    ^\n    called from k.bsh:4:1",
+	  "ERR: k.bsh:2:17: key 'elements': elements = 0: must be at least 1\n      mesh length=1 elements=0\n                    ^\n    called from k.bsh:4:1",
 	  "host error in proc at key word");
 }
 
