@@ -36,6 +36,15 @@ static const char *cv_flag_name(long f) { return CVodeGetReturnFlagName(f); }
 
 #define CV_TRY(call, what) do { int f_ = (call); if (f_ < 0) return bli_sun_fail(e, what, f_, cv_flag_name); } while (0)
 
+/* the order limit: measured on task 1 (bench_task1), 3 is fastest at loose,
+   4 at medium, 5 at tight tolerances */
+static int cv_max_order(const bl_run_opts *o)
+{
+	if (o->max_order > 0)
+		return o->max_order;
+	return o->rtol >= 1e-4 ? 3 : o->rtol >= 1e-7 ? 4 : 5;
+}
+
 static int cv_tolerances(bli_run *r, bl_err *e)
 {
 	N_Vector av = r->ytmp;
@@ -79,8 +88,7 @@ static int cv_create(bli_run *r, double t0, const double *y0, bl_err *e)
 	if (r->o->hmax > 0)
 		CV_TRY(CVodeSetMaxStep(r->mem, r->o->hmax), "CVodeSetMaxStep");
 	CV_TRY(CVodeSetMinStep(r->mem, bli_hmin(r->o)), "CVodeSetMinStep");
-	if (r->o->max_order > 0)
-		CV_TRY(CVodeSetMaxOrd(r->mem, r->o->max_order), "CVodeSetMaxOrd");
+	CV_TRY(CVodeSetMaxOrd(r->mem, cv_max_order(r->o)), "CVodeSetMaxOrd");
 	if (cv_linear_solver(r, e))
 		return -1;
 	CV_TRY(CVodeQuadInit(r->mem, cv_quad, r->yq), "CVodeQuadInit");

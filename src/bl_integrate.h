@@ -85,7 +85,12 @@ typedef struct bl_run_opts {
 	double atol_v;          /* absolute tolerance on q' (0: 1000 * atol) */
 	long max_steps;         /* total step limit (0: 100 million) */
 	double hmax;            /* largest step (0: no limit) */
-	int max_order;          /* BDF: highest order 1..5 (0: 5) */
+	int max_order;          /* BDF: highest order 1..5; 0: from rtol, 3 for
+				   rtol >= 1e-4, 4 down to 1e-7, else 5. Blade
+				   models have lightly damped FE modes up to tens
+				   of kHz on which BDF 4 and 5 (A(alpha) stable, 73
+				   and 52 degrees) go unstable and crawl unless the
+				   tolerance makes them resolve those modes anyway */
 	double t0, t1;          /* time span, t1 > t0 */
 	const double *tout;     /* ntout output times, ascending, in [t0, t1]; or NULL */
 	int ntout;

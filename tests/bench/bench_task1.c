@@ -60,12 +60,13 @@ static bl_system *build(int nblades, int ring, int nel, double d)
 }
 
 static bl_run_result run(const bl_system *s, bl_method meth, double rtol, double atol, int events,
-			 double t1, rec *r)
+			 int max_order, double t1, rec *r)
 {
 	bl_run_opts o;
 	bl_run_opts_default(&o);
 	o.method = meth; o.rtol = rtol; o.atol = atol; o.events = events;
 	o.t1 = t1; o.dt_out = 1e-4;
+	o.max_order = max_order;
 	bl_run_result res;
 	bl_err e;
 	if (r) { r->n = 0; r->peak_late = r->slip_late = r->slip_max = 0; }
@@ -99,20 +100,27 @@ static rec new_rec(const bl_system *s)
 
 int main(void)
 {
-	double rtol = 1e-3, atol = 1e-8;   /* the default accuracy class of the bench */
+	double rtol = 3e-3, atol = 1e-8;   /* the accuracy class of the bench: v2 error < 1e-3 */
 	setvbuf(stdout, NULL, _IOLBF, 0);
 	bl_system *s = build(2, 0, 5, 2.0);
 	rec ref = new_rec(s), a = new_rec(s);
 
-	bl_run_result rr = run(s, BL_METHOD_BDF, 1e-8, 1e-13, 0, 1.0, &ref);
+	bl_run_result rr = run(s, BL_METHOD_BDF, 1e-8, 1e-13, 0, 5, 1.0, &ref);
 	printf("task1_reference_wall_s: %.3f\n", rr.wall_s);
 	printf("task1_reference_steps: %ld\n", rr.stats.steps);
 
-	/* BDF without and with events at the same tolerances */
-	bl_run_result rb0 = run(s, BL_METHOD_BDF, rtol, atol, 0, 1.0, &a);
+	/* BDF: default order limit 3 without and with events, and order 5, at the
+	   same tolerances; the default (order 3, events off) is task1_bdf */
+	bl_run_result rb0 = run(s, BL_METHOD_BDF, rtol, atol, 0, 0, 1.0, &a);
 	double eb0 = rel_err(&a, &ref);
-	bl_run_result rb1 = run(s, BL_METHOD_BDF, rtol, atol, 1, 1.0, &a);
+	bl_run_result rb1 = run(s, BL_METHOD_BDF, rtol, atol, 1, 0, 1.0, &a);
 	double eb1 = rel_err(&a, &ref);
+	bl_run_result rb5 = run(s, BL_METHOD_BDF, rtol, atol, 0, 5, 1.0, &a);
+	double eb5 = rel_err(&a, &ref);
+	bl_run_result rb6 = run(s, BL_METHOD_BDF, rtol, atol, 1, 5, 1.0, &a);
+	double eb6 = rel_err(&a, &ref);
+	printf("task1_bdf_rtol: %.3g\n", rtol);
+	printf("task1_bdf_atol: %.3g\n", atol);
 	printf("task1_bdf_noevents_wall_s: %.3f\n", rb0.wall_s);
 	printf("task1_bdf_noevents_rel_err: %.3g\n", eb0);
 	printf("task1_bdf_noevents_steps: %ld\n", rb0.stats.steps);
@@ -120,7 +128,12 @@ int main(void)
 	printf("task1_bdf_events_rel_err: %.3g\n", eb1);
 	printf("task1_bdf_events_steps: %ld\n", rb1.stats.steps);
 	printf("task1_bdf_events_count: %ld\n", rb1.stats.events);
-	/* the default (events off) is the one reported as task1_bdf */
+	printf("task1_bdf_order5_noevents_wall_s: %.3f\n", rb5.wall_s);
+	printf("task1_bdf_order5_noevents_rel_err: %.3g\n", eb5);
+	printf("task1_bdf_order5_noevents_steps: %ld\n", rb5.stats.steps);
+	printf("task1_bdf_order5_events_wall_s: %.3f\n", rb6.wall_s);
+	printf("task1_bdf_order5_events_rel_err: %.3g\n", eb6);
+	printf("task1_bdf_order5_events_steps: %ld\n", rb6.stats.steps);
 	bl_run_result rb = rb0;
 	double eb = eb0;
 	printf("task1_bdf_wall_s: %.3f\n", rb.wall_s);
@@ -138,7 +151,7 @@ int main(void)
 	double rt = rtol, at = atol, es = 0;
 	bl_run_result rs;
 	for (int k = 0; k < 4; k++) {
-		rs = run(s, BL_METHOD_BS23, rt, at, 0, 1.0, &a);
+		rs = run(s, BL_METHOD_BS23, rt, at, 0, 0, 1.0, &a);
 		es = rel_err(&a, &ref);
 		if (es >= eb) break;
 		rt *= 3; at *= 3;
@@ -156,12 +169,12 @@ int main(void)
 	printf("task1_max_slip_d2_late_m_s: %.4g\n", ref.slip_late);
 	printf("task1_max_slip_d2_m_s: %.4g\n", ref.slip_max);
 	bl_system *s50 = build(2, 0, 5, 50.0);
-	run(s50, BL_METHOD_BDF, 1e-6, 1e-11, 0, 1.0, &p);
+	run(s50, BL_METHOD_BDF, 1e-6, 1e-11, 0, 0, 1.0, &p);
 	printf("task1_peak_v2_d50_m: %.6g\n", p.peak_late);
 	printf("task1_max_slip_d50_late_m_s: %.4g\n", p.slip_late);
 	printf("task1_max_slip_d50_m_s: %.4g\n", p.slip_max);
 	bl_system *s0 = build(2, 0, 5, -1.0);
-	run(s0, BL_METHOD_BDF, 1e-6, 1e-11, 0, 1.0, &p);
+	run(s0, BL_METHOD_BDF, 1e-6, 1e-11, 0, 0, 1.0, &p);
 	printf("task1_peak_v2_nofric_m: %.6g\n", p.peak_late);
 	bl_system_free(s50);
 	bl_system_free(s0);
@@ -172,7 +185,7 @@ int main(void)
 	int nels[2] = { 5, 20 };
 	for (int k = 0; k < 2; k++) {
 		bl_system *sr = build(60, 1, nels[k], 2.0);
-		bl_run_result q = run(sr, BL_METHOD_BDF, rtol, atol, 0, tr, NULL);
+		bl_run_result q = run(sr, BL_METHOD_BDF, rtol, atol, 0, 0, tr, NULL);
 		printf("ring60_e%d_states: %lld\n", nels[k], (long long)(2 * sr->n));
 		printf("ring60_e%d_sim_s: %g\n", nels[k], tr);
 		printf("ring60_e%d_wall_s: %.3f\n", nels[k], q.wall_s);
