@@ -126,9 +126,12 @@ static int take_line(repl *r, char *line)
 		fputc('\n', stderr);
 		return 1;
 	}
-	r->lineno++;
 	if (r->cmd.len == 0)
-		r->first_line = r->lineno;
+		r->first_line = r->lineno + 1;
+	/* a line recalled from the history may hold several lines */
+	r->lineno++;
+	for (const char *p = line; (p = strchr(p, '\n')) != NULL; p++)
+		r->lineno++;
 	int rc = sh_buf_puts(&r->cmd, line) || sh_buf_putc(&r->cmd, '\n');
 	free(line);
 	if (rc != 0) {
