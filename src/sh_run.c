@@ -80,11 +80,8 @@ int sh_run_stream(lfi_interp *in, FILE *f, const char *name)
 		}
 		if (!lfi_complete(cmd.data, cmd.len))
 			continue;
-		lfi_status st = lfi_eval(in, cmd.data, cmd.len, name, first);
-		rc = finish(in, st);
+		rc = finish(in, lfi_eval(in, cmd.data, cmd.len, name, first));
 		sh_buf_clear(&cmd);
-		if (st == LFI_RETURN)
-			break;  /* return ends the input, as it ends a script */
 	}
 	if (rc == SH_EXIT_OK && ferror(f)) {
 		sh_warn("cannot read %s: %s", name, strerror(errno));

@@ -131,10 +131,6 @@ printf 'puts a\nputs "x\000y"\nputs b\n' >"$tmp/in"
 run cli-stdin-nul 1 && same "$tmp/out" 'a\n' && grep -q '^<stdin>:2:8: NUL byte' "$tmp/err" &&
 	pass cli-stdin-nul || fail cli-stdin-nul "stderr '$(oneline <"$tmp/err" | tr -d '\000')'"
 
-printf 'puts a\nreturn 5\nputs b\n' >"$tmp/in"
-run cli-stdin-return 0 && same "$tmp/out" 'a\n' &&
-	pass cli-stdin-return || fail cli-stdin-return "stdout '$(oneline <"$tmp/out")'"
-
 # A line of about 1 MB, as a script file and through stdin.
 awk 'BEGIN { printf "set x {"; for (i = 0; i < 350000; i++) printf "ab "; printf "}\nputs [llength $x]\n" }' >"$tmp/huge.bsh"
 run cli-huge-script 0 "$tmp/huge.bsh" && same "$tmp/out" '350000\n' &&
