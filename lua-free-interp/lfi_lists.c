@@ -243,12 +243,12 @@ static lfi_status lfi_cmd_split(lfi_interp *in, int argc, char **argv, void *cli
 	const char *s = argv[1], *seps = argc == 3 ? argv[2] : " \t\n\r";
 	size_t n = strlen(s), ns = strlen(seps), start = 0, i = 0;
 	lfi_buf b;
-	lfi_buf_init(&b);
-	lfi_buf_add(&b, "", 0);
 	if (n == 0) {
 		lfi_set_result(in, "");
 		return LFI_OK;
 	}
+	lfi_buf_init(&b);
+	lfi_buf_add(&b, "", 0);
 	while (i < n) {
 		size_t k = (size_t)lfi_utf8_len(s + i, n - i);
 		if (ns == 0) {
@@ -258,8 +258,6 @@ static lfi_status lfi_cmd_split(lfi_interp *in, int argc, char **argv, void *cli
 			for (size_t j = 0; j < ns; j += (size_t)lfi_utf8_len(seps + j, ns - j))
 				if (!strncmp(seps + j, s + i, k) && (size_t)lfi_utf8_len(seps + j, ns - j) == k) {
 					lfi_list_append(&b, s + start, i - start);
-					if (!b.len)
-						lfi_buf_adds(&b, "{}");
 					start = i + k;
 					break;
 				}
@@ -268,8 +266,6 @@ static lfi_status lfi_cmd_split(lfi_interp *in, int argc, char **argv, void *cli
 	}
 	if (ns) {
 		lfi_list_append(&b, s + start, n - start);
-		if (!b.len)
-			lfi_buf_adds(&b, "{}");
 	}
 	if (b.err) {
 		lfi_buf_fail(in, &b);
