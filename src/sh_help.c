@@ -99,8 +99,8 @@ static int literal_line(const char *s, size_t n, void *ctx)
 
 int sh_help_command(const lfi_cmddef *def, sh_buf *b)
 {
-	if (sh_buf_puts(b, def->synopsis ? def->synopsis : def->name) != 0 ||
-	    sh_buf_putc(b, '\n') != 0)
+	const char *syn = def->synopsis ? def->synopsis : def->name;
+	if (sh_text_fill_hanging(b, syn, strlen(syn), SH_HELP_WIDTH, SH_SYNOPSIS_INDENT) != 0)
 		return -1;
 	const char *pos = def->help;
 	sh_para p;

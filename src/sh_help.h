@@ -7,6 +7,8 @@
 
 /* Column width of help text. */
 #define SH_HELP_WIDTH 76
+/* Indentation of the continuation lines of a long synopsis. */
+#define SH_SYNOPSIS_INDENT 4
 
 /* The part of def's synopsis after the command name ("" if none). */
 const char *sh_synopsis_args(const lfi_cmddef *def);

@@ -6,6 +6,8 @@
 #include <string.h>
 
 #define MDOC_WIDTH 72
+/* The synopsis is shown indented: keep it within a 78-column page. */
+#define MDOC_SYNOPSIS_WIDTH 64
 
 int sh_mdoc_escape(sh_buf *b, const char *s, size_t n)
 {
@@ -120,11 +122,17 @@ static int prose_para(sh_buf *b, const sh_para *p, int first)
 int sh_mdoc_command(const lfi_cmddef *def, sh_buf *b)
 {
 	const char *syn = def->synopsis ? def->synopsis : def->name;
-	if (sh_buf_puts(b, ".Ss \\&") != 0 ||
-	    sh_mdoc_escape(b, def->name, strlen(def->name)) != 0 ||
-	    sh_buf_puts(b, ".Bd -literal -offset indent\n") != 0 ||
-	    sh_mdoc_escape(b, syn, strlen(syn)) != 0 ||
-	    sh_buf_puts(b, ".Ed\n") != 0)
+	sh_buf lines = { 0 };
+	int rc = sh_text_fill_hanging(&lines, syn, strlen(syn), MDOC_SYNOPSIS_WIDTH,
+				      SH_SYNOPSIS_INDENT);
+	if (rc == 0 && (sh_buf_puts(b, ".Ss \\&") != 0 ||
+			sh_mdoc_escape(b, def->name, strlen(def->name)) != 0 ||
+			sh_buf_puts(b, ".Bd -literal -offset indent\n") != 0 ||
+			sh_text_lines(lines.data, lines.len - 1, escape_line, b) != 0 ||
+			sh_buf_puts(b, ".Ed\n") != 0))
+		rc = -1;
+	sh_buf_free(&lines);
+	if (rc != 0)
 		return -1;
 	const char *pos = def->help;
 	sh_para p;

@@ -86,17 +86,22 @@ typedef struct fill_state {
 	sh_buf *b;
 	int width;
 	int col;
+	int indent;   /* of the lines after the first */
+	int start;    /* column where the current line's text starts */
 } fill_state;
 
 static int fill_word(const char *w, size_t n, void *ctx)
 {
 	fill_state *st = ctx;
-	if (st->col > 0 && st->col + 1 + (int)n > st->width) {
+	if (st->col > st->start && st->col + 1 + (int)n > st->width) {
 		if (sh_buf_putc(st->b, '\n') != 0)
 			return -1;
-		st->col = 0;
+		for (int i = 0; i < st->indent; i++)
+			if (sh_buf_putc(st->b, ' ') != 0)
+				return -1;
+		st->col = st->start = st->indent;
 	}
-	if (st->col > 0) {
+	if (st->col > st->start) {
 		if (sh_buf_putc(st->b, ' ') != 0)
 			return -1;
 		st->col++;
@@ -107,10 +112,15 @@ static int fill_word(const char *w, size_t n, void *ctx)
 	return 0;
 }
 
-int sh_text_fill(sh_buf *b, const char *s, size_t n, int width)
+int sh_text_fill_hanging(sh_buf *b, const char *s, size_t n, int width, int indent)
 {
-	fill_state st = { b, width, 0 };
+	fill_state st = { b, width, 0, indent, 0 };
 	if (sh_text_words(s, n, fill_word, &st) != 0)
 		return -1;
 	return sh_buf_putc(b, '\n');
+}
+
+int sh_text_fill(sh_buf *b, const char *s, size_t n, int width)
+{
+	return sh_text_fill_hanging(b, s, n, width, 0);
 }

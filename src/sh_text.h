@@ -28,6 +28,10 @@ int sh_text_words(const char *s, size_t n, sh_word_fn fn, void *ctx);
  * Ends with a newline. Returns 0, or -1 if out of memory. */
 int sh_text_fill(sh_buf *b, const char *s, size_t n, int width);
 
+/* Like sh_text_fill, but lines after the first start with indent blanks
+ * (for a long synopsis). */
+int sh_text_fill_hanging(sh_buf *b, const char *s, size_t n, int width, int indent);
+
 /* Calls fn for every line of s[0..n) (without its newline). */
 int sh_text_lines(const char *s, size_t n, sh_word_fn fn, void *ctx);
 
