@@ -40,6 +40,8 @@
  *    (substituted) text, so values may hold blanks and lists:
  *    mesh freqs={100 200 300} title="run $i". (An extension of Tcl's
  *    rules, where braces inside a bare word are ordinary characters.)
+ *  - {*}word (as in Tcl 8.5) makes each element of the word's value a
+ *    separate word: mesh {*}$options.
  *  - Text made at run time (eval "set $x 1", a body held in a variable)
  *    has no place in a file: its errors are reported at the command that
  *    evaluated it.

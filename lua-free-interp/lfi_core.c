@@ -114,6 +114,22 @@ static lfi_status lfi_cmd_eval(lfi_interp *in, int argc, char **argv, void *clie
 	return st;
 }
 
+static lfi_status lfi_cmd_subst(lfi_interp *in, int argc, char **argv, void *client)
+{
+	if (argc != 2)
+		return lfi_wrong_args(in, argv);
+	lfi_buf b;
+	lfi_buf_init(&b);
+	lfi_buf_add(&b, "", 0);
+	lfi_status st = lfi_subst_site(in, argv[1], 0, strlen(argv[1]), lfi_arg_site(in, 1), &b);
+	if (st == LFI_OK) {
+		lfi_buf_free(&in->result);
+		in->result = b;
+	} else
+		lfi_buf_free(&b);
+	return st;
+}
+
 static lfi_status lfi_cmd_source(lfi_interp *in, int argc, char **argv, void *client)
 {
 	if (argc != 2)
@@ -318,6 +334,9 @@ static const lfi_builtin lfi_core_cmds[] = {
 	 "Appends the values to variable NAME (created if needed) and returns the new value."},
 	{"eval", lfi_cmd_eval, "eval ARG ?ARG ...?",
 	 "Joins the arguments with spaces and evaluates the result as a script."},
+	{"subst", lfi_cmd_subst, "subst STRING",
+	 "Returns STRING with $variables, [commands] and backslash escapes substituted, as inside "
+	 "double quotes."},
 	{"source", lfi_cmd_source, "source FILE",
 	 "Reads FILE and evaluates it as a script. return ends the file early. The result is that of "
 	 "the last command."},

@@ -5,6 +5,7 @@
  * where the words of its current command are, so that errors and the
  * bodies of if/while/proc keep exact file positions. */
 #include "lfi_int.h"
+#include "lfi_list.h"
 #include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -149,6 +150,31 @@ static int lfi_push_arg(lfi_argv *a, char *s)
 	return 0;
 }
 
+/* {*}word: each element of the word's value becomes a word. */
+static lfi_status lfi_expand_word(lfi_interp *in, lfi_level *L, const lfi_word *w, lfi_buf *b, lfi_argv *a)
+{
+	char **e;
+	const char *err;
+	int n = lfi_list_split_n(lfi_buf_str(b), b->len, &e, &err);
+	if (n < 0) {
+		lfi_error_at_off(in, w->start, "%s", err);
+		return LFI_ERROR;
+	}
+	int i;
+	for (i = 0; i < n; i++)
+		if (lfi_push_word(L, w, 0) || lfi_push_arg(a, e[i]))
+			break;
+	if (i < n) {
+		for (; i < n; i++)
+			free(e[i]);
+		free(e);
+		lfi_error(in, "out of memory");
+		return LFI_ERROR;
+	}
+	free(e);
+	return LFI_OK;
+}
+
 /* Parses and substitutes the words of the command at p->pos. */
 static lfi_status lfi_eval_words(lfi_interp *in, lfi_level *L, lfi_parser *p, lfi_argv *a)
 {
@@ -178,6 +204,13 @@ static lfi_status lfi_eval_words(lfi_interp *in, lfi_level *L, lfi_parser *p, lf
 			lfi_buf_fail(in, &b);
 			lfi_buf_free(&b);
 			return LFI_ERROR;
+		}
+		if (w.expand) {
+			lfi_status st = lfi_expand_word(in, L, &w, &b, a);
+			lfi_buf_free(&b);
+			if (st != LFI_OK)
+				return st;
+			continue;
 		}
 		int verbatim = b.len == n && !memcmp(b.s, p->text + w.cstart, n);
 		if (lfi_push_word(L, &w, verbatim) || lfi_push_arg(a, b.s)) {

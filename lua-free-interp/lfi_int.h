@@ -87,6 +87,7 @@ typedef struct lfi_word {
 	size_t start, end;   /* the whole word */
 	size_t cstart, cend; /* the content: without the quotes or braces */
 	size_t qopen;        /* LFI_W_KEY: the '{' or '"' after NAME= */
+	int expand;          /* written {*}word: its elements become words */
 } lfi_word;
 
 typedef struct lfi_parser {

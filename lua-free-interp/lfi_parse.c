@@ -197,7 +197,15 @@ static int lfi_scan_word(lfi_parser *p, size_t i, int br, lfi_word *w)
 {
 	char c = p->text[i];
 	long r;
+	if (c == '{' && i + 3 < p->len && !memcmp(p->text + i, "{*}", 3) && !lfi_word_end(p, i + 3, br)) {
+		if (lfi_scan_word(p, i + 3, br, w) < 0)
+			return -1;
+		w->start = i;
+		w->expand = 1;
+		return 1;
+	}
 	w->start = i;
+	w->expand = 0;
 	if (c == '{' || c == '"') {
 		w->kind = c == '{' ? LFI_W_BRACE : LFI_W_QUOTE;
 		r = c == '{' ? lfi_scan_brace(p, i) : lfi_scan_quote(p, i);

@@ -111,6 +111,12 @@ static void test_words(void)
 	T("set x \"\"", "", "empty quotes");
 	T("set x [list]", "", "empty command result");
 	T("set q [set w 2][set w 3]", "23", "adjacent commands");
+	T("set o {a {b c} d}; list x {*}$o y", "x a {b c} d y", "expand {*}");
+	T("list {*}{}", "", "expand empty");
+	T("{*}{list 1 2}", "1 2", "expand command word");
+	T("list {*}", "*", "brace star alone is a word");
+	T("set o \"a {b\"; list {*}$o", "ERR: unmatched open brace in list", "expand bad list");
+	T("set x 5; subst {x=$x [expr {$x*2}]\\t.}", "x=5 10\t.", "subst");
 }
 
 static void test_complete(void)
