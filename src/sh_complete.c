@@ -91,7 +91,8 @@ char **sh_complete_candidates(lfi_interp *in, const char *before, const char *wo
 	if (!c.v)
 		return NULL;
 	c.v[0] = NULL;
-	const char *end = before + strlen(before) - strlen(word);
+	size_t blen = strlen(before), wlen = strlen(word);
+	const char *end = before + blen - (wlen < blen ? wlen : blen);
 	const char *start = command_start(before, end), *after;
 	char *cmd = first_word(start, end, &after);
 	if (!cmd) {

@@ -37,6 +37,12 @@ static void test_paragraphs(void)
 	CHECK(sh_text_fill(&b, "aaa bbb  ccc\nddd", 16, 7) == 0, "text-fill-ok");
 	CHECK_STR(b.data, "aaa bbb\nccc ddd\n", "text-fill-width");
 	sh_buf_free(&b);
+	CHECK(sh_text_fill_hanging(&b, "cmd a b c d", 11, 6, 2) == 0, "text-hanging-ok");
+	CHECK_STR(b.data, "cmd a\n  b c\n  d\n", "text-hanging");
+	sh_buf_free(&b);
+	CHECK(sh_text_fill(&b, "averyveryverylongword x", 23, 5) == 0 &&
+	      strcmp(b.data, "averyveryverylongword\nx\n") == 0, "text-fill-long-word");
+	sh_buf_free(&b);
 }
 
 static void test_mdoc_escape(void)
@@ -169,6 +175,12 @@ static void test_completion(lfi_interp *in)
 	sh_complete_free(v);
 	v = sh_complete_candidates(in, "  help x for", "for", &kind);
 	CHECK(has(v, "format="), "complete-help-key");
+	sh_complete_free(v);
+	v = sh_complete_candidates(in, "proc f {} {\nvers", "vers", &kind);
+	CHECK(has(v, "version"), "complete-after-pending-lines");
+	sh_complete_free(v);
+	v = sh_complete_candidates(in, "x", "longer-than-before", &kind);
+	CHECK(v != NULL, "complete-word-longer-than-text");
 	sh_complete_free(v);
 	v = sh_complete_candidates(in, "nosuchcmd ", "", &kind);
 	CHECK(v && count(v) == 0 && kind == SH_COMPLETE_ARG, "complete-unknown-command");
