@@ -273,6 +273,8 @@ static lfi_status lfi_eval_level(lfi_interp *in, lfi_level *L, const char *text,
 		st = lfi_eval_words(in, L, &p, &a);
 		if (st == LFI_OK && a.n)
 			st = lfi_invoke(in, a.n, a.v);
+		if (st == LFI_OK && (in->err_located || in->err_msg.len))
+			lfi_error_reset(in); /* an error the host handled is over */
 		lfi_argv_clear(&a);
 	}
 	if (st == LFI_ERROR)
