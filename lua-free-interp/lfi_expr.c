@@ -235,7 +235,7 @@ static int lfi_ex_call(lfi_ex *x, const char *name, lfi_value *args, int n, lfi_
 /* f(a, b, ...) */
 static int lfi_ex_func(lfi_ex *x, const char *name, lfi_value *v)
 {
-	lfi_value args[8];
+	lfi_value args[16];
 	int n = 0, r = 0;
 	x->pos++;
 	lfi_ex_space(x);
@@ -244,7 +244,7 @@ static int lfi_ex_func(lfi_ex *x, const char *name, lfi_value *v)
 		return lfi_ex_call(x, name, args, 0, v);
 	}
 	for (;;) {
-		if (n == 8) {
+		if (n == 16) {
 			r = lfi_ex_fail(x, "too many arguments to %s()", name);
 			break;
 		}

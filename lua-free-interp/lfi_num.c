@@ -88,7 +88,7 @@ int lfi_num_parse(const char *s, long long *iv, double *dv)
 	}
 	errno = 0;
 	double d = strtod(tmp, &end);
-	if (*end == 0 && end != tmp) {
+	if (*end == 0 && end != tmp && isfinite(d)) { /* 1e999 is not a number */
 		*dv = d;
 		r = 2;
 	}

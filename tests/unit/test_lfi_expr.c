@@ -98,6 +98,8 @@ static void test_types(void)
 	E("true && yes", "1");
 	E("off || no", "0");
 	E("-0.0", "-0.0");
+	E("1e999", "ERR: expected a number, got '1e999'");
+	E("max(1, 2, 3, 4, 5, 6, 7, 8, 9, 10)", "10");
 }
 
 static void test_functions(void)
