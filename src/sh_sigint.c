@@ -52,9 +52,13 @@ int sh_sigint_pending(void)
 
 int sh_sigint_eval_begin(lfi_interp *in)
 {
-	hit = 0;
 	target = in;
-	return install(&before_eval);
+	int rc = install(&before_eval);
+	/* a Ctrl-C that came after the line was taken is not lost */
+	if (hit)
+		lfi_interrupt(in);
+	hit = 0;
+	return rc;
 }
 
 void sh_sigint_eval_end(lfi_interp *in)

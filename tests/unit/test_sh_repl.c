@@ -16,6 +16,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/wait.h>
+#include <termios.h>
 #include <time.h>
 #include <unistd.h>
 
@@ -104,7 +105,19 @@ static void drain(session *s, int ms)
 			break;
 }
 
-static int send_keys(session *s, const char *keys)
+/* libedit prints its prompt before it puts the terminal in raw mode; a
+ * Ctrl-D typed in between would be taken by the cooked line discipline.
+ * So wait (bounded) until the terminal is raw before typing. */
+static void wait_raw(session *s)
+{
+	long deadline = now_ms() + WAIT_MS;
+	struct termios t;
+	while (now_ms() < deadline && tcgetattr(s->fd, &t) == 0 && (t.c_lflag & ICANON))
+		pump(s, 5);
+}
+
+/* Types keys at once (while a command runs the terminal is not raw). */
+static int send_now(session *s, const char *keys)
 {
 	size_t n = strlen(keys);
 	while (n > 0) {
@@ -117,6 +130,13 @@ static int send_keys(session *s, const char *keys)
 		n -= (size_t)w;
 	}
 	return 1;
+}
+
+/* Types keys at the prompt. */
+static int send_keys(session *s, const char *keys)
+{
+	wait_raw(s);
+	return send_now(s, keys);
 }
 
 /* Waits for the child to exit; returns its status, or -1 after killing it. */
@@ -188,7 +208,9 @@ static void first_session(const char *dir, const char *hist)
 	CHECK(line_gives(s, "version\r", "0.1.0\r\n") && !find(s, "<stdin>:"),
 	      "repl-ctrl-c-discards-line");
 	s->mark = s->len;
-	CHECK(send_keys(s, "while 1 {}\r") && (drain(s, 300), send_keys(s, "\x03")) &&
+	/* wait for the echo of the Enter: the loop is about to run */
+	CHECK(send_keys(s, "while 1 {}\r") && expect(s, "while 1 {}\r\n") &&
+	      (drain(s, 300), send_now(s, "\x03")) &&
 	      expect(s, "interrupted") && expect(s, "bladesh> "), "repl-ctrl-c-interrupts");
 	CHECK(line_gives(s, "expr {2*500}\r", "1000\r\n"), "repl-works-after-interrupt");
 	int st = send_keys(s, "\x04") ? finish(s) : -2;
