@@ -146,6 +146,8 @@ static void lfi_show_line(lfi_buf *b, const lfi_src *s, size_t off, size_t lstar
 	size_t lend = lstart;
 	while (lend < s->len && s->text[lend] != '\n')
 		lend++;
+	if (lend > lstart && s->text[lend - 1] == '\r')
+		lend--; /* CRLF files */
 	size_t from = lstart, to = lend;
 	if (off > from + 100)
 		from = off - 60;

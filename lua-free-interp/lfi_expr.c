@@ -86,13 +86,36 @@ static int lfi_ex_fail(lfi_ex *x, const char *fmt, ...)
 	return -1;
 }
 
+/* An error at byte at of the expression: exact when the expression is
+ * verbatim source of the current level, else at its word. */
+static int lfi_ex_fail_at(lfi_ex *x, size_t at, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
+static int lfi_ex_fail_at(lfi_ex *x, size_t at, const char *fmt, ...)
+{
+	if (x->failed)
+		return -1;
+	lfi_buf b;
+	va_list ap;
+	lfi_buf_init(&b);
+	va_start(ap, fmt);
+	lfi_buf_vprintf(&b, fmt, ap);
+	va_end(ap);
+	lfi_level *L = x->in->level;
+	if (L && x->site.src && x->site.src == L->site.src && x->site.base + at >= L->site.base)
+		lfi_error_at_off(x->in, x->site.base + at - L->site.base, "%s", lfi_buf_str(&b));
+	else
+		lfi_error_at_arg(x->in, x->argi, "%s", lfi_buf_str(&b));
+	lfi_buf_free(&b);
+	x->failed = 1;
+	return -1;
+}
+
 /* A syntax error, quoting the expression and the place. */
 static int lfi_ex_syntax(lfi_ex *x, const char *what)
 {
 	const char *at = x->s + x->pos;
 	if (x->pos >= x->n)
-		return lfi_ex_fail(x, "syntax error in expression \"%.80s\": %s at end", x->s, what);
-	return lfi_ex_fail(x, "syntax error in expression \"%.80s\": %s at '%.20s'", x->s, what, at);
+		return lfi_ex_fail_at(x, x->n, "syntax error in expression \"%.80s\": %s at end", x->s, what);
+	return lfi_ex_fail_at(x, x->pos, "syntax error in expression \"%.80s\": %s at '%.20s'", x->s, what, at);
 }
 
 static void lfi_ex_space(lfi_ex *x)
@@ -124,7 +147,7 @@ static int lfi_ex_number(lfi_ex *x, lfi_value *v)
 	int k = tok ? lfi_num_parse(tok, &iv, &dv) : 0;
 	x->pos = i;
 	if (!k) {
-		lfi_ex_fail(x, "expected a number, got '%.40s'", tok ? tok : "");
+		lfi_ex_fail_at(x, a, "expected a number, got '%.40s'", tok ? tok : "");
 		free(tok);
 		return -1;
 	}
@@ -141,16 +164,17 @@ static int lfi_ex_var(lfi_ex *x, lfi_value *v)
 	lfi_parser p;
 	size_t ns, ne;
 	lfi_parse_init(&p, x->s, x->n);
+	size_t at = x->pos;
 	long r = lfi_parse_varname(&p, x->pos, x->n, &ns, &ne);
 	if (r <= 0)
-		return r < 0 ? lfi_ex_fail(x, "%s", p.err) : lfi_ex_syntax(x, "expected a variable name");
+		return r < 0 ? lfi_ex_fail_at(x, p.err_off, "%s", p.err) : lfi_ex_syntax(x, "expected a variable name");
 	x->pos = (size_t)r;
 	if (x->noeval)
 		return lfi_ex_text(x, "0", 1, v);
 	char *name = lfi_strndup(x->s + ns, ne - ns);
 	lfi_var *var = name ? lfi_var_find(x->in, x->in->frame, name, 0) : NULL;
 	if (!var) {
-		lfi_ex_fail(x, "can't read '%.100s': no such variable", name ? name : "");
+		lfi_ex_fail_at(x, at, "can't read '%.100s': no such variable", name ? name : "");
 		free(name);
 		return -1;
 	}
@@ -164,7 +188,7 @@ static int lfi_ex_cmd(lfi_ex *x, lfi_value *v)
 	lfi_parse_init(&p, x->s, x->n);
 	long r = lfi_parse_bracket(&p, x->pos);
 	if (r < 0)
-		return lfi_ex_fail(x, "%s", p.err);
+		return lfi_ex_fail_at(x, p.err_off, "%s", p.err);
 	size_t a = x->pos + 1;
 	x->pos = (size_t)r + 1;
 	if (x->noeval)
@@ -289,8 +313,8 @@ static int lfi_ex_name(lfi_ex *x, lfi_value *v)
 		lfi_val_int(v, b);
 		return 0;
 	}
-	return lfi_ex_fail(x, "unknown name '%s' in expression (a variable is $%s, a string \"%s\")",
-			   name, name, name);
+	return lfi_ex_fail_at(x, a, "unknown name '%s' in expression (a variable is $%s, a string \"%s\")",
+			      name, name, name);
 }
 
 static int lfi_ex_primary(lfi_ex *x, lfi_value *v)

@@ -139,8 +139,14 @@ static void test_reports(void)
 	R("set x \"a\nb\" ; zork", "t.bsh:2:6: unknown command 'zork'\n    b\" ; zork\n         ^", "report line count in quoted word");
 	R("eval {\n  zork\n}", "t.bsh:2:3: unknown command 'zork'\n      zork\n      ^\n    called from t.bsh:1:1", "report in eval");
 	R("set b {zork}; eval $b", "t.bsh:1:15: unknown command 'zork'\n    set b {zork}; eval $b\n                  ^", "report dynamic eval at caller");
-	R("expr {1 +}", "t.bsh:1:6: syntax error in expression \"1 +\": expected an operand at end\n    expr {1 +}\n         ^",
-	  "report expr syntax at the expression word");
+	R("expr {1 +}", "t.bsh:1:10: syntax error in expression \"1 +\": expected an operand at end\n    expr {1 +}\n             ^",
+	  "report expr syntax at its place");
+	R("set x [expr {1 +\n  $nope}]", "t.bsh:2:3: can't read 'nope': no such variable\n      $nope}]\n      ^",
+	  "report unknown variable inside a braced expression");
+	R("expr {2 * 12x}", "t.bsh:1:11: expected a number, got '12x'\n    expr {2 * 12x}\n              ^", "report bad number in expression");
+	R("set e {$qz}; expr $e", "t.bsh:1:19: can't read 'qz': no such variable\n    set e {$qz}; expr $e\n                      ^",
+	  "report expression from a variable at its word");
+	R("set a 1\r\nzork\r\n", "t.bsh:2:1: unknown command 'zork'\n    zork\n    ^", "report CRLF line");
 	R("set x \xc3\xa9; zork", "t.bsh:1:11: unknown command 'zork'\n    set x \xc3\xa9; zork\n             ^", "report caret counts characters, column bytes");
 	R("catch {error x}; set ok 1", "OK", "catch clears the error");
 }
