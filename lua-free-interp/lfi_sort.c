@@ -2,6 +2,7 @@
 #define _GNU_SOURCE /* qsort_r */
 #include "lfi_int.h"
 #include "lfi_list.h"
+#include <limits.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -112,13 +113,53 @@ static lfi_status lfi_cmd_lsort(lfi_interp *in, int argc, char **argv, void *cli
 	return st;
 }
 
-/* range FROM TO ?STEP?: integers if all are integers, else doubles. The
- * last value is TO when it lands there within 1e-9 (relative). */
+/* The number of values of range a b s, or -1 (error set). The last value
+ * counts when it lands on b within 1e-9 relative to b or s. */
+static double lfi_range_count(lfi_interp *in, char **argv, int argc, double a, double b, double s)
+{
+	if (s == 0) {
+		lfi_error_at_arg(in, argc == 4 ? 3 : 0, "range step must not be 0");
+		return -1;
+	}
+	double q = (b - a) / s, tol = 1e-9 * (fabs(b) > fabs(s) ? fabs(b) : fabs(s));
+	double rq = nearbyint(q);
+	if (q < 0 && !(rq == 0 && fabs(a - b) <= tol)) {
+		lfi_error_at_arg(in, argc == 4 ? 3 : 2, "range step %s goes away from %s to %s",
+				 argc == 4 ? argv[3] : "1", argv[1], argv[2]);
+		return -1;
+	}
+	double cnt = (rq > q && fabs(a + rq * s - b) <= tol ? rq : floor(q > 0 ? q : 0)) + 1;
+	if (!(cnt <= 1e7)) {
+		lfi_error(in, "range of %.0f values is too long (limit 10000000)", cnt);
+		return -1;
+	}
+	return cnt;
+}
+
+/* Value i of n: an integer range, or a double one ending exactly on b. */
+static int lfi_range_value(lfi_interp *in, lfi_buf *r, int ints, long long ia, long long is, double a, double b,
+			   double s, long i, long n)
+{
+	char buf[32];
+	if (ints) { /* the values lie between FROM and TO, so they fit */
+		__int128 v = (__int128)ia + (__int128)i * is;
+		if (v > LLONG_MAX || v < LLONG_MIN) {
+			lfi_error(in, "integer overflow");
+			return -1;
+		}
+		return lfi_buf_printf(r, "%lld", (long long)v);
+	}
+	double x = a + (double)i * s;
+	if (i == n - 1 && fabs(x - b) <= 1e-9 * (fabs(b) > fabs(s) ? fabs(b) : fabs(s)))
+		x = b;
+	return lfi_buf_adds(r, lfi_format_double(in, x, buf));
+}
+
+/* range FROM TO ?STEP?: integers if all three are integers, else doubles. */
 static lfi_status lfi_cmd_range(lfi_interp *in, int argc, char **argv, void *client)
 {
-	double a, b, s = 1;
+	double a, b, s = 1, dummy;
 	long long ia, ib, is = 1;
-	double dummy;
 	if (argc != 3 && argc != 4)
 		return lfi_wrong_args(in, argv);
 	if (lfi_get_double(in, argv[1], &a, 1) || lfi_get_double(in, argv[2], &b, 2) ||
@@ -126,41 +167,20 @@ static lfi_status lfi_cmd_range(lfi_interp *in, int argc, char **argv, void *cli
 		return LFI_ERROR;
 	int ints = lfi_num_parse(argv[1], &ia, &dummy) == 1 && lfi_num_parse(argv[2], &ib, &dummy) == 1 &&
 		   (argc == 3 || lfi_num_parse(argv[3], &is, &dummy) == 1);
-	if (s == 0) {
-		lfi_error_at_arg(in, argc == 4 ? 3 : 0, "range step must not be 0");
+	double cnt = lfi_range_count(in, argv, argc, a, b, s);
+	if (cnt < 0)
 		return LFI_ERROR;
-	}
-	double q = (b - a) / s;
-	if (q < -1e-9) {
-		lfi_error_at_arg(in, argc == 4 ? 3 : 2, "range step %s goes away from %s to %s",
-				 argc == 4 ? argv[3] : "1", argv[1], argv[2]);
-		return LFI_ERROR;
-	}
-	/* one more value when the next one lands on TO within 1e-9 */
-	double rq = nearbyint(q), tol = 1e-9 * (fabs(b) > fabs(s) ? fabs(b) : fabs(s));
-	double cnt = (rq > q && fabs(a + rq * s - b) <= tol ? rq : floor(q)) + 1;
-	if (q < 0)
-		cnt = 1;
-	if (!(cnt <= 1e7)) {
-		lfi_error(in, "range of %.0f values is too long (limit 10000000)", cnt);
-		return LFI_ERROR;
-	}
 	long n = (long)cnt;
 	lfi_buf r;
 	lfi_buf_init(&r);
 	lfi_buf_add(&r, "", 0);
 	for (long i = 0; i < n; i++) {
-		char buf[32];
 		if (i)
 			lfi_buf_addc(&r, ' ');
-		if (ints) {
-			lfi_buf_printf(&r, "%lld", ia + i * is);
-			continue;
+		if (lfi_range_value(in, &r, ints, ia, is, a, b, s, i, n) && !r.err) {
+			lfi_buf_free(&r);
+			return LFI_ERROR;
 		}
-		double x = a + (double)i * s;
-		if (i == n - 1 && fabs(x - b) <= 1e-9 * (fabs(b) > fabs(s) ? fabs(b) : fabs(s)))
-			x = b;
-		lfi_buf_adds(&r, lfi_format_double(in, x, buf));
 	}
 	if (r.err) {
 		lfi_buf_fail(in, &r);

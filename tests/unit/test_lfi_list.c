@@ -153,6 +153,10 @@ static void test_range(void)
 	T("range 0 1e9", "ERR: range of 1000000001 values is too long (limit 10000000)", "range too long");
 	T("range a 1", "ERR: expected a number, got 'a'", "range bad number");
 	T("llength [range 1 100000]", "100000", "range large");
+	T("range -9000000000000000000 9000000000000000000 9000000000000000000", "-9000000000000000000 0 9000000000000000000",
+	  "range extreme integers");
+	T("range 3 1 -1", "3 2 1", "range integer down");
+	T("range 0 -1 -0.5", "0.0 -0.5 -1.0", "range double down");
 }
 
 static void test_numbers(void)
