@@ -12,6 +12,7 @@ static char outbuf[4096];
 
 static void capture(void *ctx, int is_err, const char *s, size_t n)
 {
+	(void)ctx;
 	size_t k = strlen(outbuf);
 	snprintf(outbuf + k, sizeof outbuf - k, "%s%.*s", is_err ? "E:" : "", (int)n, s);
 }

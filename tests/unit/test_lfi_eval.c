@@ -81,6 +81,14 @@ static void test_procs(void)
 	T("info args d", "a {b 10}", "info args");
 	T("proc lv {} {info level}; lv", "1", "info level");
 	T("proc bk {} {break}; bk", "ERR: invoked \"break\" outside of a loop", "break out of proc");
+	T("proc u2 {} {upvar #0 gg v; set v 9}; proc u1 {} {u2}; u1; set gg", "9", "upvar #0");
+	T("proc w2 {} {upvar 2 top v; set v 8}; proc w1 {} {w2}; w1; set top", "8", "upvar 2");
+	T("proc x1 {} {set loc 1; x2; set loc}; proc x2 {} {uplevel 1 {incr loc}}; x1", "2", "uplevel into caller");
+	T("proc y1 {} {uplevel #0 {set yy 3}}; y1; set yy", "3", "uplevel #0");
+	T("proc z1 {} {upvar 5 a b}; z1", "ERR: bad level '5'", "upvar bad level");
+	T("proc z2 {} {set q 1; global q}; z2", "ERR: variable 'q' already exists", "global after local");
+	T("proc z3 {} {upvar 0 s s}; z3", "ERR: cannot link variable 's' to itself", "upvar self link");
+	T("proc va {args} {llength $args}; va {*}{a b c}", "3", "expanded arguments to args");
 }
 
 static void test_control(void)
@@ -216,6 +224,7 @@ static void test_limits(void)
 static int counter;
 static lfi_status cmd_tick(lfi_interp *in, int argc, char **argv, void *client)
 {
+	(void)argc, (void)argv, (void)client;
 	if (++counter == 100)
 		lfi_interrupt(in);
 	return LFI_OK;

@@ -21,6 +21,7 @@ static const lfi_keyspec mesh_keys[] = {
 /* The host command "mesh ?FILE? key=value ...": reports what it read. */
 static lfi_status cmd_mesh(lfi_interp *in, int argc, char **argv, void *client)
 {
+	(void)client;
 	lfi_keys *k = lfi_keys_parse(in, argc, argv, 1, mesh_keys, 0, 1);
 	if (!k)
 		return LFI_ERROR;
@@ -50,6 +51,7 @@ static lfi_status cmd_mesh(lfi_interp *in, int argc, char **argv, void *client)
 /* "twopos A B ?C?": positional words only. */
 static lfi_status cmd_twopos(lfi_interp *in, int argc, char **argv, void *client)
 {
+	(void)client;
 	static const lfi_keyspec none[] = {{NULL, 0, 0, NULL, NULL}};
 	lfi_keys *k = lfi_keys_parse(in, argc, argv, 1, none, 2, 3);
 	if (!k)

@@ -131,6 +131,9 @@ static void test_complete(void)
 	CHECK(lfi_complete("", 0), "empty is complete");
 	CHECK(lfi_complete("# {\n", 4), "brace in comment is ignored");
 	CHECK(!lfi_complete("if 1 {\n  puts [\n", 16), "nested open");
+	CHECK(!lfi_complete("mesh freqs={1 2", 15), "open key={ value");
+	CHECK(!lfi_complete("mesh title=\"a b", 15), "open key=\" value");
+	CHECK(lfi_complete("set a \\{", 8), "escaped brace is complete");
 }
 
 int main(void)
