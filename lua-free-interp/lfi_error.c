@@ -112,6 +112,14 @@ void lfi_error_called_from(lfi_interp *in, lfi_level *L)
 }
 
 /* Line number and the start of the line holding offset off. */
+static int lfi_line_of(const lfi_src *s, size_t off, size_t *lstart);
+
+int lfi_src_line(const lfi_src *s, size_t off)
+{
+	size_t ls;
+	return lfi_line_of(s, off, &ls);
+}
+
 static int lfi_line_of(const lfi_src *s, size_t off, size_t *lstart)
 {
 	int line = s->line;

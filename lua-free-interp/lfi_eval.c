@@ -150,6 +150,23 @@ static int lfi_push_arg(lfi_argv *a, char *s)
 	return 0;
 }
 
+/* A syntax error; for a missing close-brace, also where the innermost
+ * unclosed brace is (a body's opening brace is far from the mistake). */
+static lfi_status lfi_parse_error(lfi_interp *in, lfi_level *L, const lfi_parser *p)
+{
+	if (p->err_inner == (size_t)-1 || !L->site.src) {
+		lfi_error_at_off(in, p->err_off, "%s", p->err);
+		return LFI_ERROR;
+	}
+	lfi_src *s = L->site.src;
+	size_t at = L->site.base + p->err_inner, ls = at;
+	while (ls > 0 && s->text[ls - 1] != '\n')
+		ls--;
+	lfi_error_at_off(in, p->err_off, "%s (the innermost unclosed '{' is at line %d, column %zu)", p->err,
+			 lfi_src_line(s, at), at - ls + 1);
+	return LFI_ERROR;
+}
+
 /* {*}word: each element of the word's value becomes a word. */
 static lfi_status lfi_expand_word(lfi_interp *in, lfi_level *L, const lfi_word *w, lfi_buf *b, lfi_argv *a)
 {
@@ -184,10 +201,8 @@ static lfi_status lfi_eval_words(lfi_interp *in, lfi_level *L, lfi_parser *p, lf
 		int r = lfi_parse_word(p, &w);
 		if (r == 0)
 			return LFI_OK;
-		if (r < 0) {
-			lfi_error_at_off(in, p->err_off, "%s", p->err);
-			return LFI_ERROR;
-		}
+		if (r < 0)
+			return lfi_parse_error(in, L, p);
 		lfi_buf b;
 		lfi_buf_init(&b);
 		lfi_buf_add(&b, "", 0);

@@ -96,6 +96,8 @@ typedef struct lfi_parser {
 	int depth;           /* bracket nesting, against LFI_MAX_NEST */
 	const char *err;     /* message after a -1 return */
 	size_t err_off;      /* where the error is (an opening brace, ...) */
+	size_t err_inner;    /* missing close-brace: the innermost unclosed
+			      * brace inside, or (size_t)-1 */
 } lfi_parser;
 
 void lfi_parse_init(lfi_parser *p, const char *text, size_t len);
@@ -127,6 +129,8 @@ typedef struct lfi_src {
 lfi_src *lfi_src_new(const char *file, const char *text, size_t len, int line);
 void lfi_src_ref(lfi_src *s);
 void lfi_src_unref(lfi_src *s);
+/* The line number of byte off of s. */
+int lfi_src_line(const lfi_src *s, size_t off);
 
 /* Where a text being evaluated lives: in src at offset base, or nowhere
  * (src NULL) for text computed at run time. */

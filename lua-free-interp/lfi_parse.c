@@ -22,6 +22,7 @@ void lfi_parse_init(lfi_parser *p, const char *text, size_t len)
 	p->depth = 0;
 	p->err = NULL;
 	p->err_off = 0;
+	p->err_inner = (size_t)-1;
 }
 
 static long lfi_parse_fail(lfi_parser *p, size_t off, const char *msg)
@@ -112,6 +113,32 @@ static long lfi_skip_dollar(lfi_parser *p, size_t i)
 	return r ? r : (long)i + 1;
 }
 
+/* Is the character at j escaped by an odd run of backslashes? */
+static int lfi_escaped(const lfi_parser *p, size_t j, size_t from)
+{
+	size_t n = 0;
+	while (j > from + n && p->text[j - 1 - n] == '\\')
+		n++;
+	return n % 2;
+}
+
+/* The last '{' after open that is never closed: where the user most
+ * likely forgot a '}' (the opening brace itself is reported too). */
+static size_t lfi_inner_open(const lfi_parser *p, size_t open)
+{
+	int close = 0;
+	for (size_t j = p->len; j-- > open + 1;) {
+		char c = p->text[j];
+		if ((c != '{' && c != '}') || lfi_escaped(p, j, open))
+			continue;
+		if (c == '}')
+			close++;
+		else if (close-- == 0)
+			return j;
+	}
+	return (size_t)-1;
+}
+
 /* {braced} word at open; returns the offset of the close brace. */
 static long lfi_scan_brace(lfi_parser *p, size_t open)
 {
@@ -129,6 +156,8 @@ static long lfi_scan_brace(lfi_parser *p, size_t open)
 			return (long)i;
 		i++;
 	}
+	if (depth > 1)
+		p->err_inner = lfi_inner_open(p, open);
 	return lfi_parse_fail(p, open, "missing close-brace");
 }
 
