@@ -136,7 +136,7 @@ static void test_reports(void)
 	R("foreach i {1 2} {\n  while {1} {\n    for {} {1} {} {\n      error deep\n    }\n  }\n}",
 	  "t.bsh:4:7: deep\n          error deep\n          ^", "report in nested loop bodies");
 	R("set a {x\nset b [list\n", "t.bsh:1:7: missing close-brace\n    set a {x\n          ^", "report open brace position");
-	R("proc f {} {\n  if {1} {\n    set x 1\n}\n", "t.bsh:1:11: missing close-brace (the innermost unclosed '{' is at line 2, column 10)\n    proc f {} {\n              ^",
+	R("proc f {} {\n  if {1} {\n    set x 1\n", "t.bsh:1:11: missing close-brace (the innermost unclosed '{' is at line 2, column 10)\n    proc f {} {\n              ^",
 	  "report innermost unclosed brace");
 	R("puts \"abc", "t.bsh:1:6: missing close-quote\n    puts \"abc\n         ^", "report open quote");
 	R("list a [list b", "t.bsh:1:8: missing close-bracket\n    list a [list b\n           ^", "report open bracket");
