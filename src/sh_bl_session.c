@@ -123,12 +123,15 @@ sh_run *sh_find_run(sh_session *s, const char *name)
 	return NULL;
 }
 
+/* The newest run is always last: a run that replaces one of the same name
+ * moves to the end. */
 int sh_put_run(sh_session *s, sh_run *r)
 {
 	for (int k = 0; k < s->nrun; k++)
 		if (strcmp(s->run[k]->name, r->name) == 0) {
 			sh_run_free(s->run[k]);
-			s->run[k] = r;
+			memmove(s->run + k, s->run + k + 1, (size_t)(s->nrun - k - 1) * sizeof *s->run);
+			s->run[s->nrun - 1] = r;
 			return 0;
 		}
 	sh_run **a = realloc(s->run, ((size_t)s->nrun + 1) * sizeof *a);
