@@ -1,0 +1,374 @@
+/* bl_record.c: reading measured records (bl_record.h). One pass over the
+ * file: the header fixes the columns, every data line must have as many
+ * finite numbers, time must increase. The memory the data will take is
+ * estimated from the share of the file read so far and checked against a
+ * limit before it is spent. */
+#include "bl_record.h"
+
+#include <ctype.h>
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+
+void bl_record_opts_default(bl_record_opts *o)
+{
+	o->time_col = NULL;
+	o->min_samples = 8;
+	o->max_bytes = 1024.0 * 1024 * 1024;
+}
+
+void bl_record_free(bl_record *r)
+{
+	if (!r)
+		return;
+	for (int c = 0; c < r->ncol; c++) {
+		if (r->name)
+			free(r->name[c]);
+		if (r->unit)
+			free(r->unit[c]);
+		if (r->col)
+			free(r->col[c]);
+	}
+	free(r->name);
+	free(r->unit);
+	free(r->col);
+	free(r->line);
+	free(r->path);
+	free(r);
+}
+
+/* Splits s in place at blanks and commas; fields[] point into s. A comma
+ * with nothing before it makes an empty field (CSV "1,,2"). Returns the
+ * count, at most max (more: max + 1). */
+static int split_fields(char *s, char **fields, int max)
+{
+	int n = 0;
+	char *p = s;
+	for (;;) {
+		while (*p == ' ' || *p == '\t' || *p == '\r')
+			p++;
+		if (!*p)
+			break;
+		char *start = p;
+		while (*p && *p != ',' && *p != ' ' && *p != '\t' && *p != '\r')
+			p++;
+		char *end = p;
+		while (*p == ' ' || *p == '\t' || *p == '\r')
+			p++;
+		int comma = *p == ',';
+		if (n < max)
+			fields[n] = start;
+		n++;
+		if (n > max)
+			return n;
+		*end = '\0';
+		if (comma) {
+			p++;
+			char *q = p;
+			while (*q == ' ' || *q == '\t' || *q == '\r')
+				q++;
+			if (!*q || *q == ',') {   /* an empty field follows */
+				if (n < max)
+					fields[n] = end;
+				n++;
+				if (!*q)
+					break;
+				p = q;
+			}
+		}
+	}
+	return n;
+}
+
+/* Stores the header's column names and units. */
+static int set_header(bl_record *r, char **w, int n, bl_err *e)
+{
+	r->ncol = n;
+	r->name = calloc((size_t)n, sizeof *r->name);
+	r->unit = calloc((size_t)n, sizeof *r->unit);
+	r->col = calloc((size_t)n, sizeof *r->col);
+	if (!r->name || !r->unit || !r->col)
+		return bl_fail(e, "%s: out of memory", r->path);
+	for (int c = 0; c < n; c++) {
+		char *slash = strchr(w[c], '/');
+		size_t len = slash ? (size_t)(slash - w[c]) : strlen(w[c]);
+		r->name[c] = strndup(w[c], len);
+		r->unit[c] = strdup(slash ? slash + 1 : "");
+		if (!r->name[c] || !r->unit[c])
+			return bl_fail(e, "%s: out of memory", r->path);
+		if (len == 0)
+			return bl_fail(e, "%s:%ld: column %d of the header has no name (expected NAME or NAME/UNIT)",
+				       r->path, r->header_line, c + 1);
+		for (int k = 0; k < c; k++)
+			if (strcmp(r->name[k], r->name[c]) == 0)
+				return bl_fail(e, "%s:%ld: column name '%s' appears twice in the header (columns %d and %d)",
+					       r->path, r->header_line, r->name[c], k + 1, c + 1);
+	}
+	return 0;
+}
+
+/* Parses one number field; the error names the column. */
+static int parse_value(const bl_record *r, long line, int c, const char *f, double *x, bl_err *e)
+{
+	if (!*f)
+		return bl_fail(e, "%s:%ld: column %d (%s) is empty: expected a number", r->path, line, c + 1, r->name[c]);
+	char *end;
+	errno = 0;
+	*x = strtod(f, &end);
+	if (end == f || *end)
+		return bl_fail(e, "%s:%ld: column %d (%s): '%s' is not a number", r->path, line, c + 1, r->name[c], f);
+	if (isnan(*x))
+		return bl_fail(e, "%s:%ld: column %d (%s) is NaN: expected a finite number", r->path, line, c + 1, r->name[c]);
+	if (!isfinite(*x))
+		return bl_fail(e, "%s:%ld: column %d (%s) is %s: expected a finite number", r->path, line, c + 1,
+			       r->name[c], errno == ERANGE ? "out of range (overflow to Inf)" : "Inf");
+	return 0;
+}
+
+/* Grows the arrays to hold at least n + 1 samples. */
+static int grow(bl_record *r, long *cap, bl_err *e)
+{
+	if (r->n < *cap)
+		return 0;
+	long nc = *cap ? 2 * *cap : 1024;
+	for (int c = 0; c < r->ncol; c++) {
+		double *a = realloc(r->col[c], (size_t)nc * sizeof *a);
+		if (!a)
+			return bl_fail(e, "%s: out of memory after %ld samples", r->path, r->n);
+		r->col[c] = a;
+	}
+	long *l = realloc(r->line, (size_t)nc * sizeof *l);
+	if (!l)
+		return bl_fail(e, "%s: out of memory after %ld samples", r->path, r->n);
+	r->line = l;
+	*cap = nc;
+	return 0;
+}
+
+/* Estimated bytes of the whole record, from the share of the file read. */
+static double estimate_bytes(const bl_record *r, long offset, double fsize)
+{
+	double per_sample = (double)r->ncol * sizeof(double) + sizeof(long);
+	return offset > 0 ? per_sample * r->n * fsize / offset : 0;
+}
+
+static int add_sample(bl_record *r, long line, char **f, int nf, long *cap, bl_err *e)
+{
+	if (nf != r->ncol)
+		return bl_fail(e, "%s:%ld: ragged line: %d columns, expected %d (the header on line %ld names %d)",
+			       r->path, line, nf, r->ncol, r->header_line, r->ncol);
+	if (grow(r, cap, e))
+		return -1;
+	for (int c = 0; c < nf; c++)
+		if (parse_value(r, line, c, f[c], &r->col[c][r->n], e))
+			return -1;
+	r->line[r->n] = line;
+	return 0;
+}
+
+/* Time must increase strictly. */
+static int check_time(const bl_record *r, bl_err *e)
+{
+	const double *t = r->col[r->tcol];
+	long i = r->n;
+	if (i > 0 && !(t[i] > t[i - 1]))
+		return bl_fail(e, "%s:%ld: time %s = %.10g is not after %.10g (line %ld): time must increase",
+			       r->path, r->line[i], r->name[r->tcol], t[i], t[i - 1], r->line[i - 1]);
+	return 0;
+}
+
+static int find_time(bl_record *r, const bl_record_opts *o, bl_err *e)
+{
+	r->tcol = 0;
+	if (!o->time_col)
+		return 0;
+	bl_err e2;
+	int c = bl_record_column(r, o->time_col, &e2);
+	if (c < 0)
+		return bl_fail(e, "%s:%ld: no time column '%s': %s", r->path, r->header_line, o->time_col, e2.msg);
+	r->tcol = c;
+	return 0;
+}
+
+/* Reads the lines of fp into r. */
+static int read_lines(bl_record *r, FILE *fp, const bl_record_opts *o, double fsize, bl_err *e)
+{
+	char *buf = NULL, *hdr = NULL;
+	size_t bufsz = 0;
+	long line = 0, cap = 0, hdr_line = 0;
+	int rc = -1, maxf = 4096;
+	char **f = malloc((size_t)(maxf + 1) * sizeof *f);
+	if (!f)
+		return bl_fail(e, "%s: out of memory", r->path);
+	ssize_t len;
+	while ((len = getline(&buf, &bufsz, fp)) >= 0) {
+		line++;
+		if (len > 0 && buf[len - 1] == '\n')
+			buf[--len] = '\0';
+		if (memchr(buf, '\0', (size_t)len)) {
+			bl_fail(e, "%s:%ld: a NUL byte: expected text", r->path, line);
+			goto out;
+		}
+		char *p = buf;
+		while (isspace((unsigned char)*p))
+			p++;
+		if (!*p)
+			continue;
+		if (*p == '#') {
+			if (!r->col) {  /* before the data: the last one is the header */
+				free(hdr);
+				if (!(hdr = strdup(p + 1))) {
+					bl_fail(e, "%s: out of memory", r->path);
+					goto out;
+				}
+				hdr_line = line;
+			}
+			continue;
+		}
+		if (!r->col) {
+			if (!hdr) {
+				bl_fail(e, "%s:%ld: data before any '#' header line: expected a header naming the columns, "
+					"such as '# t/s v2/m'", r->path, line);
+				goto out;
+			}
+			r->header_line = hdr_line;
+			int nh = split_fields(hdr, f, maxf);
+			if (nh < 1 || nh > maxf) {
+				bl_fail(e, "%s:%ld: the header names %d columns: expected 1 ... %d", r->path, hdr_line, nh, maxf);
+				goto out;
+			}
+			if (set_header(r, f, nh, e) || find_time(r, o, e))
+				goto out;
+		}
+		int nf = split_fields(p, f, maxf);
+		if (add_sample(r, line, f, nf, &cap, e) || check_time(r, e))
+			goto out;
+		r->n++;
+		if ((r->n & 1023) == 0 || r->n == 64) {
+			double est = estimate_bytes(r, ftell(fp), fsize);
+			if (est > o->max_bytes) {
+				bl_fail(e, "%s:%ld: the record would take about %.3g MB of memory (%d columns, about %.3g samples): "
+					"more than the limit of %.3g MB", r->path, line, est / 1e6, r->ncol,
+					est / (r->ncol * 8.0 + 8.0), o->max_bytes / 1e6);
+				goto out;
+			}
+		}
+	}
+	if (ferror(fp)) {
+		bl_fail(e, "%s:%ld: read error: %s", r->path, line + 1, strerror(errno));
+		goto out;
+	}
+	if (!r->col) {
+		bl_fail(e, "%s:%ld: no data lines: expected a '#' header and at least %ld samples", r->path, line,
+			o->min_samples);
+		goto out;
+	}
+	if (r->n < o->min_samples) {
+		bl_fail(e, "%s:%ld: %ld samples: too few, at least %ld needed", r->path, line, r->n, o->min_samples);
+		goto out;
+	}
+	rc = 0;
+out:
+	free(f);
+	free(buf);
+	free(hdr);
+	return rc;
+}
+
+bl_record *bl_record_read(const char *path, const bl_record_opts *o, bl_err *e)
+{
+	bl_record_opts d;
+	if (!o) {
+		bl_record_opts_default(&d);
+		o = &d;
+	}
+	bl_record *r = calloc(1, sizeof *r);
+	if (!r || !(r->path = strdup(path))) {
+		free(r);
+		bl_fail(e, "%s: out of memory", path);
+		return NULL;
+	}
+	FILE *fp = fopen(path, "r");
+	if (!fp) {
+		bl_fail(e, "%s:0: cannot read: %s", path, strerror(errno));
+		bl_record_free(r);
+		return NULL;
+	}
+	struct stat st;
+	double fsize = fstat(fileno(fp), &st) == 0 ? (double)st.st_size : 0;
+	int rc = read_lines(r, fp, o, fsize, e);
+	fclose(fp);
+	if (rc) {
+		bl_record_free(r);
+		return NULL;
+	}
+	return r;
+}
+
+int bl_record_column(const bl_record *r, const char *name, bl_err *e)
+{
+	size_t len = strcspn(name, "/");
+	for (int c = 0; c < r->ncol; c++)
+		if (strlen(r->name[c]) == len && strncmp(r->name[c], name, len) == 0)
+			return c;
+	char list[400] = "";
+	size_t n = 0;
+	for (int c = 0; c < r->ncol && n + 80 < sizeof list; c++)
+		n += (size_t)snprintf(list + n, sizeof list - n, "%s%s", c ? " " : "", r->name[c]);
+	return bl_fail(e, "%s:%ld: no column '%s': the header names %s", r->path, r->header_line, name, list);
+}
+
+static int cmp_double(const void *a, const void *b)
+{
+	double x = *(const double *)a, y = *(const double *)b;
+	return (x > y) - (x < y);
+}
+
+/* Median of the sampling intervals. */
+static double median_dt(const bl_record *r)
+{
+	if (r->n < 2)
+		return NAN;
+	double *d = malloc((size_t)(r->n - 1) * sizeof *d);
+	const double *t = r->col[r->tcol];
+	if (!d)
+		return (t[r->n - 1] - t[0]) / (r->n - 1);
+	for (long i = 1; i < r->n; i++)
+		d[i - 1] = t[i] - t[i - 1];
+	qsort(d, (size_t)(r->n - 1), sizeof *d, cmp_double);
+	double m = d[(r->n - 1) / 2];
+	free(d);
+	return m;
+}
+
+double bl_record_rate(const bl_record *r)
+{
+	return 1.0 / median_dt(r);
+}
+
+int bl_record_check_uniform(const bl_record *r, double rel_tol, const char *why, bl_err *e)
+{
+	double dt = median_dt(r);
+	const double *t = r->col[r->tcol];
+	for (long i = 1; i < r->n; i++) {
+		double dev = fabs((t[i] - t[i - 1]) - dt) / dt;
+		if (dev > rel_tol)
+			return bl_fail(e, "%s:%ld: sampling interval %.6g s differs from the median %.6g s by %.3g %%: "
+				       "%s needs uniform sampling (tolerance %.3g %%)", r->path, r->line[i],
+				       t[i] - t[i - 1], dt, 100 * dev, why, 100 * rel_tol);
+	}
+	return 0;
+}
+
+int bl_record_check_rate(const bl_record *r, double fmax, double margin, const char *what, bl_err *e)
+{
+	double fs = bl_record_rate(r);
+	if (!(fs > margin * fmax))
+		return bl_fail(e, "%s:%ld: sampling rate %.6g Hz is too low for %s at %.6g Hz: it must exceed "
+			       "%.3g x %.6g = %.6g Hz (Nyquist with margin)", r->path, r->line[0], fs, what, fmax,
+			       margin, fmax, margin * fmax);
+	return 0;
+}
