@@ -133,7 +133,7 @@ static lfi_status excite_fit(lfi_interp *in, lfi_keys *k, const char *kind, cons
 		for (const char *const *o = own; *o; o++)
 			ok |= strcmp(*o, sp->name) == 0;
 		if (!ok) {
-			lfi_keys_error(in, k, sp->name, "key '%s' does not belong to 'excite %s'", sp->name, kind);
+			lfi_keys_error(in, k, sp->name, "does not belong to 'excite %s'", kind);
 			return LFI_ERROR;
 		}
 	}
@@ -184,7 +184,7 @@ static lfi_status excite_table(lfi_interp *in, lfi_keys *k, const bl_model *m, b
 	    lfi_keys_string(in, k, "file", NULL, &path) || lfi_keys_int(in, k, "blade", 0, &blade))
 		return LFI_ERROR;
 	if (lfi_keys_has(k, "blade") && (blade < 1 || blade > m->nblades)) {
-		lfi_keys_error(in, k, "blade", "blade = %lld: the model has blades 1 ... %d", blade, m->nblades);
+		lfi_keys_error(in, k, "blade", "got %lld; the model has blades 1 ... %d", blade, m->nblades);
 		return LFI_ERROR;
 	}
 	if (table_read(in, path, &x->tab_t, &x->tab_f, &x->ntab))

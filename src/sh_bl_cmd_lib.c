@@ -12,7 +12,7 @@ static lfi_status get_pos(lfi_interp *in, lfi_keys *k, const char *key, double d
 	if (lfi_keys_double(in, k, key, dflt, out) != LFI_OK)
 		return LFI_ERROR;
 	if (!isfinite(*out) || *out < 0 || (*out == 0 && !zero_ok)) {
-		lfi_keys_error(in, k, key, "%s = %g: must be %s", key, *out,
+		lfi_keys_error(in, k, key, "got %g; must be %s", *out,
 			       zero_ok ? ">= 0" : "> 0");
 		return LFI_ERROR;
 	}
@@ -41,7 +41,7 @@ SH_BL_CMD(sh_cmd_material)
 	    lfi_keys_double(in, k, "nu", 0.3, &m.nu))
 		goto out;
 	if (!(m.nu > -1 && m.nu < 0.5)) {
-		lfi_keys_error(in, k, "nu", "nu = %g: must lie in (-1, 0.5)", m.nu);
+		lfi_keys_error(in, k, "nu", "got %g; must lie in (-1, 0.5)", m.nu);
 		goto out;
 	}
 	sh_named_material *slot = sh_put_material(s, name);
@@ -183,7 +183,7 @@ static lfi_status blade_count(lfi_interp *in, lfi_keys *k, int nlen, int nsec, i
 	if (lfi_keys_int(in, k, "elements", 0, &n))
 		return LFI_ERROR;
 	if (lfi_keys_has(k, "elements") && (n < 1 || n > 100000)) {
-		lfi_keys_error(in, k, "elements", "elements = %lld: must be 1 ... 100000", n);
+		lfi_keys_error(in, k, "elements", "got %lld; must be 1 ... 100000", n);
 		return LFI_ERROR;
 	}
 	int cand[3] = { (int)n, nlen, nsec };
@@ -282,7 +282,7 @@ static lfi_status blade_parts(lfi_interp *in, sh_session *s, lfi_keys *k, bl_bla
 	b->mat = mat->v;
 	b->lumped = lumped;
 	if (!(b->r0 >= 0) || !isfinite(b->r0)) {
-		lfi_keys_error(in, k, "root_radius", "root_radius = %g: must be >= 0", b->r0);
+		lfi_keys_error(in, k, "root_radius", "got %g; must be >= 0", b->r0);
 		goto out;
 	}
 	memset(&b->shroud, 0, sizeof b->shroud);

@@ -189,11 +189,11 @@ SH_BL_CMD(sh_cmd_modes)
 	    lfi_keys_double(in, k, "rpm", m->rpm, &rpm))
 		goto out;
 	if (count < 1 || count > 100000) {
-		lfi_keys_error(in, k, "count", "count = %lld: must be 1 ... 100000", count);
+		lfi_keys_error(in, k, "count", "got %lld; must be 1 ... 100000", count);
 		goto out;
 	}
 	if (!(rpm >= 0 && rpm <= 1e6)) {
-		lfi_keys_error(in, k, "rpm", "rpm = %g: must be 0 ... 1e6", rpm);
+		lfi_keys_error(in, k, "rpm", "got %g; must be 0 ... 1e6", rpm);
 		goto out;
 	}
 	save = m->rpm;

@@ -46,11 +46,11 @@ SH_BL_CMD(sh_cmd_reference)
 	    lfi_keys_bool(in, k, "ring", 0, &ring))
 		goto out;
 	if (nb < 1 || nb > 10000) {
-		lfi_keys_error(in, k, "blades", "blades = %lld: must be 1 ... 10000", nb);
+		lfi_keys_error(in, k, "blades", "got %lld; must be 1 ... 10000", nb);
 		goto out;
 	}
 	if (nel < 1 || nel > 10000) {
-		lfi_keys_error(in, k, "elements", "elements = %lld: must be 1 ... 10000", nel);
+		lfi_keys_error(in, k, "elements", "got %lld; must be 1 ... 10000", nel);
 		goto out;
 	}
 	bl_err e = { "" };
@@ -160,17 +160,17 @@ SH_BL_CMD(sh_cmd_row)
 	if ((nn = lfi_list_split(in, bl, &names)) < 0)
 		goto out;
 	if (nn == 0) {
-		lfi_keys_error(in, k, "blades", "blades: expected at least one blade name");
+		lfi_keys_error(in, k, "blades", "expected at least one blade name");
 		goto out;
 	}
 	if (lfi_keys_int(in, k, "count", nn > 1 ? nn : 2, &count))
 		goto out;
 	if (count < (ring ? 3 : 1) || count > 10000) {
-		lfi_keys_error(in, k, "count", "count = %lld: must be %d ... 10000", count, ring ? 3 : 1);
+		lfi_keys_error(in, k, "count", "got %lld; must be %d ... 10000", count, ring ? 3 : 1);
 		goto out;
 	}
 	if (!(pitch > 0 && pitch < 360)) {
-		lfi_keys_error(in, k, "pitch_deg", "pitch_deg = %g: must lie in (0, 360)", pitch);
+		lfi_keys_error(in, k, "pitch_deg", "got %g; must lie in (0, 360)", pitch);
 		goto out;
 	}
 	bl_model *m = row_model(in, s, names, nn, (int)count, ring, pitch * DEG);
@@ -201,7 +201,7 @@ static lfi_status element_range(lfi_interp *in, lfi_keys *k, const bl_model *m, 
 	char *end;
 	e = strtoll(w, &end, 10);
 	if (*end || end == w || e < 1 || e > m->nfric) {
-		lfi_keys_error(in, k, "element", "element = '%s': expected all or a number 1 ... %d (the friction elements of the model)",
+		lfi_keys_error(in, k, "element", "got '%s'; expected all or a number 1 ... %d (the friction elements of the model)",
 			       w, m->nfric);
 		return LFI_ERROR;
 	}
@@ -328,7 +328,7 @@ static lfi_status friction_keys_fit(lfi_interp *in, lfi_keys *k, int law)
 		for (int j = 0; j < 4; j++)
 			ok |= own[law][j] && strcmp(own[law][j], all[i]) == 0;
 		if (!ok) {
-			lfi_keys_error(in, k, all[i], "key '%s' does not belong to law=%s", all[i], lname[law]);
+			lfi_keys_error(in, k, all[i], "does not belong to law=%s", lname[law]);
 			return LFI_ERROR;
 		}
 	}
@@ -422,7 +422,7 @@ SH_BL_CMD(sh_cmd_damping)
 		if (lfi_keys_double(in, k, "ratio", 0, &d.zeta))
 			goto out;
 		if (!(d.zeta >= 0 && d.zeta < 1)) {
-			lfi_keys_error(in, k, "ratio", "ratio = %g: must lie in [0, 1)", d.zeta);
+			lfi_keys_error(in, k, "ratio", "got %g; must lie in [0, 1)", d.zeta);
 			goto out;
 		}
 	} else {
@@ -455,7 +455,7 @@ SH_BL_CMD(sh_cmd_speed)
 	double rpm;
 	lfi_status st = lfi_keys_double(in, k, "rpm", 0, &rpm);
 	if (st == LFI_OK && (!isfinite(rpm) || rpm < 0 || rpm > 1e6)) {
-		lfi_keys_error(in, k, "rpm", "rpm = %g: must be 0 ... 1e6", rpm);
+		lfi_keys_error(in, k, "rpm", "got %g; must be 0 ... 1e6", rpm);
 		st = LFI_ERROR;
 	}
 	if (st == LFI_OK)

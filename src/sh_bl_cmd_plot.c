@@ -142,7 +142,7 @@ static lfi_status plot_runs(lfi_interp *in, sh_session *s, lfi_keys *k, plot_spe
 	if (n == 0 || !(p->runs = calloc((size_t)n, sizeof *p->runs))) {
 		lfi_list_free(names, n);
 		if (n == 0) {
-			lfi_keys_error(in, k, "run", "run: expected at least one run name");
+			lfi_keys_error(in, k, "run", "expected at least one run name");
 			return LFI_ERROR;
 		}
 		goto oom;
@@ -173,7 +173,7 @@ static lfi_status plot_signals(lfi_interp *in, lfi_keys *k, plot_spec *p)
 		return LFI_ERROR;
 	}
 	if (p->nsig == 0) {
-		lfi_keys_error(in, k, "signals", "signals: expected at least one signal name");
+		lfi_keys_error(in, k, "signals", "expected at least one signal name");
 		return LFI_ERROR;
 	}
 	if (!(p->col = calloc((size_t)p->nruns * (size_t)p->nsig, sizeof *p->col))) {
@@ -277,7 +277,7 @@ SH_BL_CMD(sh_cmd_plot)
 		goto out;
 	int w, h;
 	if (sscanf(p.size, "%dx%d", &w, &h) != 2 || w < 50 || h < 50 || w > 10000 || h > 10000) {
-		lfi_keys_error(in, k, "size", "size = '%s': expected WxH in pixels, e.g. 1000x600", p.size);
+		lfi_keys_error(in, k, "size", "got '%s'; expected WxH in pixels, e.g. 1000x600", p.size);
 		goto out;
 	}
 	if (p.png)

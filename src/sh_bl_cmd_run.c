@@ -92,7 +92,7 @@ static lfi_status run_signals(lfi_interp *in, lfi_keys *k, const bl_system *sys,
 		return LFI_ERROR;
 	lfi_status st = LFI_ERROR;
 	if (n == 0) {
-		lfi_keys_error(in, k, "record", "record: expected at least one signal name");
+		lfi_keys_error(in, k, "record", "expected at least one signal name");
 		goto out;
 	}
 	if (!(r->sig = calloc((size_t)n, sizeof *r->sig))) {
@@ -122,19 +122,19 @@ static lfi_status run_options(lfi_interp *in, lfi_keys *k, bl_run_opts *o, int n
 	o->events = ev;
 	o->max_steps = (long)ms;
 	if (!(o->t1 > 0) || !isfinite(o->t1)) {
-		lfi_keys_error(in, k, "duration", "duration = %g: must be > 0", o->t1);
+		lfi_keys_error(in, k, "duration", "got %g; must be > 0", o->t1);
 		return LFI_ERROR;
 	}
 	if (!(o->rtol >= 1e-14 && o->rtol <= 0.1)) {
-		lfi_keys_error(in, k, "rtol", "rtol = %g: must be 1e-14 ... 0.1", o->rtol);
+		lfi_keys_error(in, k, "rtol", "got %g; must be 1e-14 ... 0.1", o->rtol);
 		return LFI_ERROR;
 	}
 	if (!(o->atol > 0 && o->atol < 1)) {
-		lfi_keys_error(in, k, "atol", "atol = %g: must lie in (0, 1)", o->atol);
+		lfi_keys_error(in, k, "atol", "got %g; must lie in (0, 1)", o->atol);
 		return LFI_ERROR;
 	}
 	if (!(o->dt_out > 0) || !isfinite(o->dt_out)) {
-		lfi_keys_error(in, k, "dt", "dt = %g: must be > 0", o->dt_out);
+		lfi_keys_error(in, k, "dt", "got %g; must be > 0", o->dt_out);
 		return LFI_ERROR;
 	}
 	double rows = floor(o->t1 / o->dt_out) + 2, bytes = rows * (nsig + 1) * 8.0;
