@@ -40,45 +40,38 @@ void bl_record_free(bl_record *r)
 	free(r);
 }
 
-/* Splits s in place at blanks and commas; fields[] point into s. A comma
- * with nothing before it makes an empty field (CSV "1,,2"). Returns the
- * count, at most max (more: max + 1). */
+static int is_blank(char c)
+{
+	return c == ' ' || c == '\t' || c == '\r';
+}
+
+/* Splits s in place into fields[]: at commas if the line has one (CSV: a
+ * field may be empty, blanks around it are dropped), else at blanks.
+ * Returns the count; stores at most max (a count > max means too many). */
 static int split_fields(char *s, char **fields, int max)
 {
-	int n = 0;
+	int n = 0, csv = strchr(s, ',') != NULL;
 	char *p = s;
 	for (;;) {
-		while (*p == ' ' || *p == '\t' || *p == '\r')
+		while (is_blank(*p))
 			p++;
-		if (!*p)
+		if (!*p && !(csv && n > 0 && p > s && p[-1] == ','))
 			break;
 		char *start = p;
-		while (*p && *p != ',' && *p != ' ' && *p != '\t' && *p != '\r')
+		while (*p && *p != ',' && !(csv ? 0 : is_blank(*p)))
 			p++;
 		char *end = p;
-		while (*p == ' ' || *p == '\t' || *p == '\r')
+		while (end > start && is_blank(end[-1]))
+			end--;
+		int more = *p == ',';
+		if (*p)
 			p++;
-		int comma = *p == ',';
+		*end = '\0';
 		if (n < max)
 			fields[n] = start;
 		n++;
-		if (n > max)
-			return n;
-		*end = '\0';
-		if (comma) {
-			p++;
-			char *q = p;
-			while (*q == ' ' || *q == '\t' || *q == '\r')
-				q++;
-			if (!*q || *q == ',') {   /* an empty field follows */
-				if (n < max)
-					fields[n] = end;
-				n++;
-				if (!*q)
-					break;
-				p = q;
-			}
-		}
+		if (n > max || (csv && !more))
+			break;
 	}
 	return n;
 }
