@@ -7,18 +7,21 @@ command -v gnuplot >/dev/null 2>&1 || { echo "make figures: gnuplot is not insta
 mkdir -p "$dir"
 ./bladesh scripts/figures.bsh "$dir"
 tmp="$dir/fig12-mode-shapes.png.tmp$$"
+# legend titles from the modes table: "mode 1: 131.65 Hz, bending"
+titles=$(awk '!/^#/ { printf "mode %d: %.2f Hz, %s;", $1, $2, $4 }' "$dir/modes.dat")
 gnuplot <<GP
 set terminal pngcairo size 1000,600
 set output "$tmp"
-set title "Mode shapes of the reference blade at rest (v, torsion phi for torsion modes)"
+set title "Mode shapes of the reference blade at rest: v of bending modes, phi of torsion modes"
 set xlabel "x, distance from the root (m)"
-set ylabel "normalized displacement (1)"
+set ylabel "normalized v or phi (1)"
 set grid
 set key outside bottom center horizontal
-f(c) = word(system("awk 'NR==FNR && !/^#/ {print \$2\"Hz-\"\$4}' $dir/modes.dat | tr '\\\\n' ' '"), c)
-plot for [j=1:4] "$dir/mode-shapes.dat" using 2:(column(3*j) != 0 || column(3*j+2) == 0 ? column(3*j) : column(3*j+2)) with linespoints title sprintf("mode %d: %s", j, f(j))
+titles = "$titles"
+t(j) = (s = titles, p = 1, i = 1, ttl(s, j))
+ttl(s, j) = j <= 1 ? s[1:strstrt(s, ";") - 1] : ttl(s[strstrt(s, ";") + 1:], j - 1)
+plot for [j=1:4] "$dir/mode-shapes.dat" using 1:(column(j+1)) with lines lw 2 title ttl(titles, j)
 unset output
 GP
 mv "$tmp" "$dir/fig12-mode-shapes.png"
-rm -f "$dir/modes.dat.tmp"* 2>/dev/null || true
 echo "make figures: wrote $(ls "$dir"/*.png | wc -l) pictures in $dir" >&2

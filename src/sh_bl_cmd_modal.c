@@ -45,50 +45,66 @@ static const lfi_keyspec modes_keys[] = {
 	{ NULL, 0, 0, NULL, NULL }
 };
 
-/* Mode shapes of blade 1: one row per node (the clamped root first), x from
- * the root, then v, psi, phi of each mode, each mode scaled to max |v| = 1
- * (or max |phi| = 1 for a mode without v). */
-static void shapes_print(FILE *fp, const bl_system *sys, const bl_model *m, const bl_modes *md)
+/* Value of mode j's shape at local xi in [0, 1] of element e of blade 1:
+ * v by the cubic Hermite functions of the element (from v and psi at both
+ * ends), phi linearly. Node -1 is the clamped root. */
+static double shape_at(const bl_system *sys, const bl_modes *md, int j, int e, double l, double xi, int torsion)
 {
 	const bl_blade_dofs *bd = &sys->blades[0];
-	double *scale = malloc((size_t)md->n * sizeof *scale);
-	if (!scale)
+	const double *x = md->shapes + (size_t)j * (size_t)md->ndof + bd->first;
+	double a[3] = { 0, 0, 0 }, b[3];
+	if (e > 0)
+		memcpy(a, x + 3 * (e - 1), sizeof a);
+	memcpy(b, x + 3 * e, sizeof b);
+	if (torsion)
+		return (1 - xi) * a[2] + xi * b[2];
+	double h1 = 1 - 3 * xi * xi + 2 * xi * xi * xi, h2 = l * (xi - 2 * xi * xi + xi * xi * xi);
+	double h3 = 3 * xi * xi - 2 * xi * xi * xi, h4 = l * (xi * xi * xi - xi * xi);
+	return h1 * a[0] + h2 * a[1] + h3 * b[0] + h4 * b[1];
+}
+
+/* Mode shapes of blade 1 along the blade, 8 points per element: for each
+ * mode v (bending modes) or phi (torsion modes), scaled so that the value of
+ * largest magnitude is +1. */
+static void shapes_print(FILE *fp, const bl_system *sys, const bl_model *m, const bl_modes *md)
+{
+	enum { SUB = 8 };
+	const bl_blade_def *bl = &m->blades[0];
+	int np = bl->nel * SUB + 1, nm = md->n;
+	double *val = malloc((size_t)np * (size_t)nm * sizeof *val), *xs = malloc((size_t)np * sizeof *xs);
+	if (!val || !xs) {
+		free(val);
+		free(xs);
 		return;
-	for (int j = 0; j < md->n; j++) {
-		double mv = 0, mp = 0;
-		const double *x = md->shapes + (size_t)j * (size_t)md->ndof;
-		for (int nd = 0; nd < bd->nnodes; nd++) {
-			mv = fmax(mv, fabs(x[bd->first + 3 * nd]));
-			mp = fmax(mp, fabs(x[bd->first + 3 * nd + 2]));
-		}
-		double big = mv > 1e-3 * mp ? mv : mp;
-		/* sign: the largest entry positive */
-		double at = 0;
-		for (int nd = 0; nd < bd->nnodes; nd++) {
-			double v = x[bd->first + 3 * nd + (mv > 1e-3 * mp ? 0 : 2)];
-			if (fabs(v) > fabs(at))
-				at = v;
-		}
-		scale[j] = big > 0 ? (at < 0 ? -1 : 1) / big : 1;
 	}
-	fprintf(fp, "# node x/m");
-	for (int j = 0; j < md->n; j++)
-		fprintf(fp, " v%d/1 psi%d/(1/m) phi%d/1", j + 1, j + 1, j + 1);
-	fprintf(fp, "\n0 0");
-	for (int j = 0; j < md->n; j++)
-		fprintf(fp, " 0 0 0");
-	fprintf(fp, "\n");
-	double xpos = 0;
-	for (int nd = 0; nd < bd->nnodes; nd++) {
-		xpos += nd < m->blades[0].nel ? m->blades[0].len[nd] : 0;
-		fprintf(fp, "%d %.6g", nd + 1, xpos);
-		for (int j = 0; j < md->n; j++) {
-			const double *x = md->shapes + (size_t)j * (size_t)md->ndof + bd->first + 3 * nd;
-			fprintf(fp, " %.6g %.6g %.6g", x[0] * scale[j], x[1] * scale[j], x[2] * scale[j]);
+	double x0 = 0;
+	for (int e = 0, p = 0; e < bl->nel; x0 += bl->len[e], e++)
+		for (int k = e ? 1 : 0; k <= SUB; k++, p++) {
+			xs[p] = x0 + bl->len[e] * k / SUB;
+			for (int j = 0; j < nm; j++)
+				val[p * nm + j] = shape_at(sys, md, j, e, bl->len[e], (double)k / SUB,
+							   md->type[j] == BL_MODE_TORSION);
 		}
+	fprintf(fp, "# x/m");
+	for (int j = 0; j < nm; j++)
+		fprintf(fp, " %s%d/1", md->type[j] == BL_MODE_TORSION ? "phi" : "v", j + 1);
+	fprintf(fp, "\n");
+	for (int j = 0; j < nm; j++) {
+		double big = 0;
+		for (int p = 0; p < np; p++)
+			if (fabs(val[p * nm + j]) > fabs(big))
+				big = val[p * nm + j];
+		for (int p = 0; p < np && big != 0; p++)
+			val[p * nm + j] /= big;
+	}
+	for (int p = 0; p < np; p++) {
+		fprintf(fp, "%.6g", xs[p]);
+		for (int j = 0; j < nm; j++)
+			fprintf(fp, " %.6g", val[p * nm + j]);
 		fprintf(fp, "\n");
 	}
-	free(scale);
+	free(val);
+	free(xs);
 }
 
 static lfi_status shapes_output(lfi_interp *in, lfi_keys *k, const bl_system *sys, const bl_model *m,

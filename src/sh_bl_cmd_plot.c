@@ -78,6 +78,18 @@ static void gp_data(FILE *fp, const plot_spec *p, int r)
 	fprintf(fp, "EOD\n");
 }
 
+/* The label of an axis: the signals in unit u, then the unit, "v1, v2 (m)". */
+static void axis_label(FILE *fp, const plot_spec *p, const char *u)
+{
+	char buf[512] = "";
+	size_t n = 0;
+	for (int c = 0; c < p->nsig && n < sizeof buf - 80; c++)
+		if (strcmp(p->runs[0]->sig[p->col[c]].unit, u) == 0)
+			n += (size_t)snprintf(buf + n, sizeof buf - n, "%s%s", n ? ", " : "", p->sig[c]);
+	snprintf(buf + n, sizeof buf - n, " (%s)", u);
+	gp_string(fp, buf);
+}
+
 /* Signals with another unit than the first go on the right axis. */
 static void gp_script(FILE *fp, const plot_spec *p, const char *terminal, const char *output)
 {
@@ -99,9 +111,14 @@ static void gp_script(FILE *fp, const plot_spec *p, const char *terminal, const 
 		if (strcmp(u, u0) != 0 && !u1)
 			u1 = u;
 	}
-	fprintf(fp, "set ylabel \"(%s)\"\n", u0);
-	if (u1)
-		fprintf(fp, "set y2label \"(%s)\"\nset y2tics\nset ytics nomirror\n", u1);
+	fprintf(fp, "set ylabel ");
+	axis_label(fp, p, u0);
+	if (u1) {
+		fprintf(fp, "\nset y2label ");
+		axis_label(fp, p, u1);
+		fprintf(fp, "\nset y2tics\nset ytics nomirror");
+	}
+	fprintf(fp, "\n");
 	fprintf(fp, "plot ");
 	for (int r = 0; r < p->nruns; r++)
 		for (int c = 0; c < p->nsig; c++) {

@@ -120,8 +120,9 @@ static const sh_bl_cmd table[] = {
 	  "to a file, or nowhere with out=none, and returns a list of {frequency type} pairs, "
 	  "frequencies in Hz. scope=blade analyses blade 1 alone. At speed the gyroscopic coupling is "
 	  "included unless gyroscopic=no. rpm= analyses at another speed than the model's. shapes= "
-	  "writes the mode shapes of blade 1 node by node (x from the root; v, psi and phi of each "
-	  "mode, scaled to a largest |v| of 1).\n\n"
+	  "writes the mode shapes of blade 1 along the blade (x from the root, 8 points per element "
+	  "from the element's shape functions): v of each bending mode, phi of each torsion mode, "
+	  "scaled so that the largest value is 1.\n\n"
 	  "  set f1 [lindex [lindex [modes scope=blade out=none] 0] 0]",
 	  KEYS("count", "scope", "gyroscopic", "rpm", "out", "shapes") },
 	{ "campbell", sh_cmd_campbell, "campbell rpm=LIST ?count=N? ?scope=blade|assembly?",

@@ -8,6 +8,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 struct sh_afile {
@@ -39,7 +40,10 @@ sh_afile *sh_afile_open(const char *path, char *err, size_t errlen)
 		snprintf(err, errlen, "cannot write '%s': %s", path, strerror(errno));
 		goto fail;
 	}
-	if (!(f->fp = fdopen(fd, "w"))) {
+	/* mkstemp makes the file 0600; a finished output gets 0666 less the umask */
+	mode_t um = umask(0);
+	umask(um);
+	if (fchmod(fd, 0666 & ~um) != 0 || !(f->fp = fdopen(fd, "w"))) {
 		snprintf(err, errlen, "cannot write '%s': %s", path, strerror(errno));
 		close(fd);
 		unlink(f->tmp);
