@@ -365,3 +365,30 @@ int bl_record_check_rate(const bl_record *r, double fmax, double margin, const c
 			       margin, fmax, margin * fmax);
 	return 0;
 }
+
+/* splitmix64: a 64-bit state, full period, good enough for test noise. */
+static unsigned long long splitmix(unsigned long long *s)
+{
+	unsigned long long z = (*s += 0x9e3779b97f4a7c15ULL);
+	z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+	z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+	return z ^ (z >> 31);
+}
+
+/* Uniform in (0, 1): 53 bits, never 0. */
+static double uniform(unsigned long long *s)
+{
+	return ((double)(splitmix(s) >> 11) + 0.5) / 9007199254740992.0;
+}
+
+void bl_record_add_noise(bl_record *r, int c, double sigma, unsigned long long seed)
+{
+	unsigned long long s = seed;
+	for (long i = 0; i < r->n; i += 2) {
+		/* Box-Muller: two independent normals from two uniforms */
+		double u1 = uniform(&s), u2 = uniform(&s), rad = sigma * sqrt(-2 * log(u1));
+		r->col[c][i] += rad * cos(2 * M_PI * u2);
+		if (i + 1 < r->n)
+			r->col[c][i + 1] += rad * sin(2 * M_PI * u2);
+	}
+}

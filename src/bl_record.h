@@ -48,4 +48,9 @@ int bl_record_check_uniform(const bl_record *r, double rel_tol, const char *why,
  * 2; 2.5 leaves room for the anti-aliasing filter); what names fmax. */
 int bl_record_check_rate(const bl_record *r, double fmax, double margin, const char *what, bl_err *e);
 
+/* Adds Gaussian noise of standard deviation sigma to column c (synthetic
+ * records for identification tests): splitmix64 from seed, Box-Muller. The
+ * same seed gives the same noise on every machine. */
+void bl_record_add_noise(bl_record *r, int c, double sigma, unsigned long long seed);
+
 #endif

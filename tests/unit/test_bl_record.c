@@ -123,6 +123,28 @@ static void test_bad(void)
 	CHECK(!r && strstr(e.msg, "/nonexistent/x.dat:0: cannot read"), "missing-file");
 }
 
+static void test_noise(void)
+{
+	bl_err e;
+	bl_record *r = bl_record_read(gen("noise.dat", 20000, 10000, " "), NULL, &e);
+	bl_record *q = bl_record_read(gen("noise.dat", 20000, 10000, " "), NULL, &e);
+	if (!r || !q)
+		return;
+	bl_record_add_noise(r, 1, 0.01, 7);
+	bl_record_add_noise(q, 1, 0.01, 7);
+	double m = 0, v = 0, same = 1;
+	for (long i = 0; i < r->n; i++) {
+		double d = r->col[1][i] - sin(2 * M_PI * 100 * r->col[0][i]);
+		m += d / r->n, v += d * d / r->n;
+		same = same && r->col[1][i] == q->col[1][i];
+	}
+	tlib_close(sqrt(v), 0.01, 0.03, 0, "noise-sigma");
+	CHECK(fabs(m) < 4 * 0.01 / sqrt(20000.0), "noise-mean");
+	CHECK(same, "noise-repeatable");
+	bl_record_free(r);
+	bl_record_free(q);
+}
+
 int main(void)
 {
 	snprintf(dir, sizeof dir, "%s/test_bl_record.XXXXXX", getenv("TMPDIR") ? getenv("TMPDIR") : "/tmp");
@@ -132,6 +154,7 @@ int main(void)
 	}
 	test_good();
 	test_bad();
+	test_noise();
 	char cmd[400];
 	snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
 	if (system(cmd) != 0)
