@@ -252,6 +252,29 @@ static void unwritable_history(const char *dir)
 	free(s);
 }
 
+/* A long integration at the prompt: a progress line on the terminal,
+ * Ctrl-C stops it, the samples so far are kept, the prompt comes back. */
+static void interrupted_run(const char *dir, const char *hist)
+{
+	session *s = calloc(1, sizeof *s);
+	if (!CHECK(s && start(s, dir, hist) == 0, "repl-run-start"))
+		return;
+	CHECK(expect(s, "bladesh> "), "repl-run-prompt");
+	CHECK(line_gives(s, "reference; speed rpm=263.3; excite harmonic amplitude=15 frequency=131.65\r", ""),
+	      "repl-run-model");
+	s->mark = s->len;
+	CHECK(send_keys(s, "run name=long duration=100 record=v2\r"), "repl-run-typed");
+	CHECK(expect(s, "run long: t = "), "repl-run-progress-line");
+	CHECK(send_now(s, "\x03"), "repl-run-ctrl-c");
+	CHECK(expect(s, "interrupted at t = ") && expect(s, "samples so far are kept"), "repl-run-interrupted");
+	CHECK(expect(s, "bladesh> "), "repl-run-prompt-back");
+	CHECK(line_gives(s, "runs\r", "long bdf stopped"), "repl-run-kept");
+	CHECK(line_gives(s, "expr {[stat peak run=long signal=v2] > 0}\r", "1\r\n"), "repl-run-data-usable");
+	s->mark = s->len;
+	CHECK(send_keys(s, "\x04") && finish(s) == 0, "repl-run-exit-0");
+	free(s);
+}
+
 int main(void)
 {
 	char dir[] = "/tmp/bladesh-repl-XXXXXX";
@@ -264,6 +287,7 @@ int main(void)
 	first_session(dir, hist);
 	second_session(dir, hist);
 	unwritable_history(dir);
+	interrupted_run(dir, hist);
 	if (unlink(hist) != 0 && errno != ENOENT)
 		printf("# could not remove %s\n", hist);
 	if (rmdir(dir) != 0)
