@@ -32,12 +32,14 @@ static int split_name(const char *s, char *pre, size_t np, long *num, long *node
 	pre[i] = '\0';
 	char *end;
 	*num = strtol(s + i, &end, 10);
-	*node = 0;
+	*node = 0;   /* 0: no node given, the shroud */
 	if (*end == '_') {
 		const char *p = end + 1;
 		*node = strtol(p, &end, 10);
 		if (end == p)
 			return -1;
+		if (*node == 0)
+			*node = -1;   /* the clamped root: not a dof */
 	}
 	return *end ? -1 : 0;
 }
@@ -67,7 +69,8 @@ static int dof_signal(lfi_interp *in, const bl_system *sys, const char *pre, lon
 		if (node == 0)
 			node = bd->nnodes;
 		if (node < 1 || node > bd->nnodes) {
-			lfi_error_at_arg(in, argi, "signal '%s': no node %ld (blade %ld has nodes 1 ... %d)", sig->name, node, b, bd->nnodes);
+			lfi_error_at_arg(in, argi, "signal '%s': no node %ld (blade %ld has free nodes 1 ... %d; the root is clamped)",
+					 sig->name, node < 0 ? 0 : node, b, bd->nnodes);
 			return -1;
 		}
 		sig->kind = isq ? SH_SIG_Q : SH_SIG_QD;
