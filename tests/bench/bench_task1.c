@@ -3,14 +3,23 @@
  * tight-tolerance reference, with and without kink events; peak amplitudes
  * and slips for d = 2, d = 50 and without friction; and 1 s of a 60-blade
  * ring with 5 and 20 elements per blade. Prints "name: value" lines, every
- * value measured in this run. BENCH_RING_T1 shortens the ring runs. */
+ * value measured in this run. BENCH_RING_T1 shortens the ring runs.
+ *
+ * Lines without "cb" are the FULL finite-element model (the targets are
+ * about it). Lines task1_cbK_* and ring60_eN_cbK_* are the Craig-Bampton
+ * reduced model (bl_reduce.h, K fixed-interface modes per blade); their
+ * errors are measured against the FULL model's tight reference, so they
+ * include the truncation error of the reduction. Wall times of the cb lines
+ * are the minimum of BENCH_REPEAT runs (default 3). */
 #include "bl_model.h"
 #include "bl_integrate.h"
 #include "bl_friction.h"
+#include "bl_reduce.h"
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 #define NS 10001          /* v2 sampled at 10 kHz over 1 s */
 
@@ -98,6 +107,99 @@ static rec new_rec(const bl_system *s)
 	return r;
 }
 
+static int repeats(void)
+{
+	const char *r = getenv("BENCH_REPEAT");
+	int n = r ? atoi(r) : 3;
+	return n > 0 ? n : 1;
+}
+
+/* run() nrep times; the result of the fastest, whose record is kept */
+static bl_run_result run_min(const bl_system *s, bl_method meth, double rtol, double atol, int events,
+			     int max_order, double t1, rec *r, int nrep)
+{
+	bl_run_result best = run(s, meth, rtol, atol, events, max_order, t1, r);
+	for (int k = 1; k < nrep; k++) {
+		bl_run_result x = run(s, meth, rtol, atol, events, max_order, t1, r);
+		if (x.wall_s < best.wall_s)
+			best = x;
+	}
+	return best;
+}
+
+static bl_reduction *reduce(const bl_system *s, int K, double *wall)
+{
+	bl_err e;
+	struct timespec a, b;
+	clock_gettime(CLOCK_MONOTONIC, &a);
+	bl_reduction *r = bl_reduce(s, K, &e);
+	clock_gettime(CLOCK_MONOTONIC, &b);
+	if (!r) { fprintf(stderr, "bench: %s\n", e.msg); exit(1); }
+	*wall = (double)(b.tv_sec - a.tv_sec) + 1e-9 * (double)(b.tv_nsec - a.tv_nsec);
+	return r;
+}
+
+/* Task 1 on the reduced couple: truncation error against K (tight
+ * tolerance, so integration error is negligible), then BDF and BS23 at the
+ * bench tolerances; K = 6 (the headline) timed as the minimum of nrep. */
+static void bench_cb_task1(const bl_system *s, const rec *ref, double rtol, double atol)
+{
+	int ks[6] = { 2, 3, 4, 6, 8, 12 };
+	for (int q = 0; q < 6; q++) {
+		int K = ks[q], nrep = K == 6 ? repeats() : 1;
+		double tred;
+		bl_reduction *r = reduce(s, K, &tred);
+		const bl_system *rs = bl_reduction_system(r);
+		rec a = new_rec(rs);
+		bl_run_result rt = run(rs, BL_METHOD_BDF, 1e-8, 1e-13, 0, 5, 1.0, &a);
+		printf("task1_cb%d_states: %lld\n", K, (long long)(2 * rs->n));
+		printf("task1_cb%d_reduce_s: %.4f\n", K, tred);
+		printf("task1_cb%d_tight_rel_err_vs_full: %.3g\n", K, rel_err(&a, ref));
+		printf("task1_cb%d_tight_steps: %ld\n", K, rt.stats.steps);
+		printf("task1_cb%d_peak_v2_d2_m: %.6g\n", K, a.peak_late);
+		printf("task1_cb%d_max_slip_d2_late_m_s: %.4g\n", K, a.slip_late);
+		bl_run_result rb = run_min(rs, BL_METHOD_BDF, rtol, atol, 0, 0, 1.0, &a, nrep);
+		printf("task1_cb%d_bdf_wall_s: %.3f\n", K, rb.wall_s);
+		printf("task1_cb%d_bdf_rel_err_vs_full: %.3g\n", K, rel_err(&a, ref));
+		printf("task1_cb%d_bdf_steps: %ld\n", K, rb.stats.steps);
+		bl_run_result rs3 = run_min(rs, BL_METHOD_BS23, rtol, atol, 0, 0, 1.0, &a, nrep);
+		printf("task1_cb%d_bs23_wall_s: %.3f\n", K, rs3.wall_s);
+		printf("task1_cb%d_bs23_rel_err_vs_full: %.3g\n", K, rel_err(&a, ref));
+		printf("task1_cb%d_bs23_steps: %ld\n", K, rs3.stats.steps);
+		printf("task1_cb%d_bs23_rhs_evals: %ld\n", K, rs3.stats.rhs_evals);
+		printf("task1_cb%d_bs23_err_test_fails: %ld\n", K, rs3.stats.err_test_fails);
+		if (K == 6)
+			printf("task1_cb6_bs23_energy_balance_rel: %.3g\n",
+			       fabs(rs3.energy.balance) / fabs(rs3.energy.work));
+		free(a.v);
+		bl_reduction_free(r);
+	}
+}
+
+/* The ring reduced to K = 6 modes per blade, BDF and BS23 at the bench
+ * tolerances; v2 compared with the full model's BDF run at the same
+ * tolerances (no tight reference for the ring: labelled diff_vs_full_bdf). */
+static void bench_cb_ring(const bl_system *sr, int nel, const rec *full, double rtol, double atol, double tr)
+{
+	double tred;
+	bl_reduction *r = reduce(sr, 6, &tred);
+	const bl_system *rs = bl_reduction_system(r);
+	rec a = new_rec(rs);
+	printf("ring60_e%d_cb6_states: %lld\n", nel, (long long)(2 * rs->n));
+	printf("ring60_e%d_cb6_reduce_s: %.4f\n", nel, tred);
+	bl_run_result q = run_min(rs, BL_METHOD_BDF, rtol, atol, 0, 0, tr, &a, repeats());
+	printf("ring60_e%d_cb6_bdf_wall_s: %.3f\n", nel, q.wall_s);
+	printf("ring60_e%d_cb6_bdf_steps: %ld\n", nel, q.stats.steps);
+	printf("ring60_e%d_cb6_bdf_diff_vs_full_bdf: %.3g\n", nel, rel_err(&a, full));
+	q = run_min(rs, BL_METHOD_BS23, rtol, atol, 0, 0, tr, &a, repeats());
+	printf("ring60_e%d_cb6_bs23_wall_s: %.3f\n", nel, q.wall_s);
+	printf("ring60_e%d_cb6_bs23_steps: %ld\n", nel, q.stats.steps);
+	printf("ring60_e%d_cb6_bs23_diff_vs_full_bdf: %.3g\n", nel, rel_err(&a, full));
+	fflush(stdout);
+	free(a.v);
+	bl_reduction_free(r);
+}
+
 int main(void)
 {
 	double rtol = 3e-3, atol = 1e-8;   /* the accuracy class of the bench: v2 error < 1e-3 */
@@ -168,6 +270,7 @@ int main(void)
 	printf("task1_peak_v2_d2_m: %.6g\n", ref.peak_late);
 	printf("task1_max_slip_d2_late_m_s: %.4g\n", ref.slip_late);
 	printf("task1_max_slip_d2_m_s: %.4g\n", ref.slip_max);
+	bench_cb_task1(s, &ref, rtol, atol);
 	bl_system *s50 = build(2, 0, 5, 50.0);
 	run(s50, BL_METHOD_BDF, 1e-6, 1e-11, 0, 0, 1.0, &p);
 	printf("task1_peak_v2_d50_m: %.6g\n", p.peak_late);
@@ -185,12 +288,15 @@ int main(void)
 	int nels[2] = { 5, 20 };
 	for (int k = 0; k < 2; k++) {
 		bl_system *sr = build(60, 1, nels[k], 2.0);
-		bl_run_result q = run(sr, BL_METHOD_BDF, rtol, atol, 0, 0, tr, NULL);
+		rec rf = new_rec(sr);
+		bl_run_result q = run(sr, BL_METHOD_BDF, rtol, atol, 0, 0, tr, &rf);
 		printf("ring60_e%d_states: %lld\n", nels[k], (long long)(2 * sr->n));
 		printf("ring60_e%d_sim_s: %g\n", nels[k], tr);
 		printf("ring60_e%d_wall_s: %.3f\n", nels[k], q.wall_s);
 		printf("ring60_e%d_steps: %ld\n", nels[k], q.stats.steps);
 		fflush(stdout);
+		bench_cb_ring(sr, nels[k], &rf, rtol, atol, tr);
+		free(rf.v);
 		bl_system_free(sr);
 	}
 	free(ref.v); free(a.v); free(p.v);

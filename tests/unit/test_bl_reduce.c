@@ -190,7 +190,14 @@ static void test_structure(const bl_system *s)
 	bl_reduction_free(r);
 }
 
-typedef struct { int64_t dof, idof; const bl_reduction *r; int n; double v[1001], w[1001]; double bal; } rec;
+typedef struct {
+	int64_t dof, idof;
+	const bl_reduction *r;
+	const bl_system *full;  /* with r: check the kinetic energy of the expanded velocity */
+	int n;
+	double v[1001], w[1001];
+	double bal, kin_err, kin_max;
+} rec;
 
 static int on_out(void *ctx, double t, const double *q, const double *qd, const bl_run_info *in)
 {
@@ -202,6 +209,15 @@ static int on_out(void *ctx, double t, const double *q, const double *qd, const 
 		a->n++;
 	}
 	a->bal = fmax(a->bal, fabs(in->energy.balance));
+	if (a->r && a->full && a->n % 50 == 1) {
+		int64_t nf = bl_reduction_nfull(a->r);
+		double *u = malloc((size_t)nf * sizeof *u);
+		bl_reduce_expand(a->r, qd, u);
+		double kin = 0.5 * quad(a->full->M, u, nf);
+		a->kin_err = fmax(a->kin_err, fabs(kin - in->energy.kin));
+		a->kin_max = fmax(a->kin_max, kin);
+		free(u);
+	}
 	return 0;
 }
 
@@ -248,7 +264,7 @@ static void test_response(const bl_system *s)
 	r = reduce(s, 6);
 	if (!r) return;
 	memset(&R, 0, sizeof R);
-	R.r = r; R.idof = F.idof;
+	R.r = r; R.idof = F.idof; R.full = s;
 	if (integrate(bl_reduction_system(r), 1e-9, 0.05, &R, &rr)) return;
 	ev = diff(R.v, F.v, F.n);
 	ei = diff(R.w, F.w, F.n);
@@ -257,6 +273,9 @@ static void test_response(const bl_system *s)
 	double sc = fmax(fabs(rr.energy.work), rr.energy.kin + rr.energy.pot);
 	tlib_check(R.bal < 1e-6 * sc && rr.energy.fric > 0, "task 1, K = 6: energy balance closes, friction dissipates",
 		   "max |balance| %.3g of %.3g", R.bal, sc);
+	tlib_check(R.kin_max > 0 && R.kin_err < 1e-10 * R.kin_max,
+		   "task 1, K = 6: the integrator's kinetic energy equals 1/2 u^T M u of the expanded velocity",
+		   "max difference %.3g of %.3g", R.kin_err, R.kin_max);
 	printf("# K = 6 vs full, 0.05 s: v2 %.2g interior %.2g; steps %ld vs %ld\n", ev, ei, rr.stats.steps,
 	       rf.stats.steps);
 	bl_reduction_free(r);
