@@ -80,6 +80,8 @@ typedef struct fit_ctx {
 	bl_err *e;
 	double best_ss;
 	double *best_th;
+	int m;
+	double *x0, *f0;    /* the start and its residual, reused by lmder's first call */
 } fit_ctx;
 
 static int eval_at(fit_ctx *c, const double *th, double *r, int m)
@@ -128,6 +130,12 @@ static int lm_fcn(void *p, int m, int n, const double *x, double *fvec, double *
 	if (iflag == 0)
 		return 0;
 	if (iflag == 1) {
+		if (c->x0 && memcmp(x, c->x0, (size_t)n * sizeof *x) == 0) {
+			memcpy(fvec, c->f0, (size_t)m * sizeof *fvec);
+			c->x0 = NULL;
+			return 0;
+		}
+		c->x0 = NULL;
 		if (eval_at(c, x, fvec, m)) {
 			c->failed = 1;
 			return -1;
@@ -199,14 +207,16 @@ int bl_fit_lm(int n, bl_fit_param *par, int m, bl_fit_fn f, void *ctx, const bl_
 	size_t N = (size_t)n, Mm = (size_t)m;
 	double *x = malloc(N * sizeof *x), *fvec = malloc(Mm * sizeof *fvec), *fjac = malloc(Mm * N * sizeof *fjac);
 	double *diag = malloc(N * sizeof *diag), *qtf = malloc(N * sizeof *qtf), *wa = malloc((3 * N + Mm) * sizeof *wa);
-	double *work = malloc((3 * N + 3 * Mm) * sizeof *work);
+	double *work = malloc((4 * N + 3 * Mm) * sizeof *work);
 	int *ipvt = malloc(N * sizeof *ipvt), rc = -1;
-	fit_ctx c = { n, par, f, ctx, o, NULL, NULL, NULL, NULL, 0, 0, e, INFINITY, NULL };
+	fit_ctx c = { n, par, f, ctx, o, NULL, NULL, NULL, NULL, 0, 0, e, INFINITY, NULL, m, NULL, NULL };
 	if (!x || !fvec || !fjac || !diag || !qtf || !wa || !work || !ipvt) {
 		bl_fail(e, "out of memory");
 		goto out;
 	}
 	c.p = work, c.th = work + N, c.best_th = work + 2 * N, c.r1 = work + 3 * N, c.r2 = work + 3 * N + Mm;
+	c.f0 = work + 3 * N + 2 * Mm;
+	double *x0 = work + 3 * N + 3 * Mm;
 	for (int j = 0; j < n; j++) {
 		bl_err e2;
 		if (bl_fit_to_theta(&par[j], par[j].value, &x[j], &e2)) {
@@ -216,6 +226,9 @@ int bl_fit_lm(int n, bl_fit_param *par, int m, bl_fit_fn f, void *ctx, const bl_
 	}
 	if (eval_at(&c, x, fvec, m))
 		goto out;
+	memcpy(x0, x, N * sizeof *x);
+	memcpy(c.f0, fvec, Mm * sizeof *fvec);
+	c.x0 = x0;
 	res->rms0 = sqrt(c.best_ss / m);
 	int nfev = 0, njev = 0, maxfev = o->max_evals > 0 ? o->max_evals : 100 * n;
 	res->info = lmder(lm_fcn, &c, m, n, x, fvec, fjac, m, o->ftol, o->xtol, 0.0, maxfev, diag, 1, 100.0, 0,

@@ -55,6 +55,9 @@ typedef struct sh_session {
 
 /* Registers every domain command; the session is freed with the interp. */
 int sh_bl_register(lfi_interp *in);
+/* The session of the domain commands of in (for other command modules),
+ * NULL if they are not registered. */
+sh_session *sh_bl_session(lfi_interp *in);
 
 /* ---- session (sh_bl_session.c) ---- */
 sh_session *sh_session_new(void);

@@ -201,3 +201,9 @@ int sh_bl_register(lfi_interp *in)
 	session_release(s);
 	return rc;
 }
+
+sh_session *sh_bl_session(lfi_interp *in)
+{
+	const lfi_cmddef *d = lfi_lookup(in, "run");
+	return d && d->fn == sh_cmd_run ? d->client : NULL;
+}

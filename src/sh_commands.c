@@ -5,6 +5,7 @@
  * completion and the man page pick it up. */
 #include "sh_commands.h"
 #include "sh_bl.h"
+#include "sh_meas.h"
 
 #include <stddef.h>
 
@@ -58,6 +59,7 @@ const sh_command sh_command_table[] = {
  * interpreter. */
 static int (*const sh_modules[])(lfi_interp *in) = {
 	sh_bl_register,
+	sh_meas_register,
 	NULL
 };
 

@@ -1,0 +1,65 @@
+/* sh_meas.h: the measured-data commands (record, records, compare,
+ * calibrate, sensitivity). They keep their records in a module of their
+ * own and reach the domain session (model, runs) through sh_bl_session. */
+#ifndef SH_MEAS_H
+#define SH_MEAS_H
+
+#include "sh_bl.h"
+#include "bl_record.h"
+
+/* A loaded record: the file's columns and the map from some of them to
+ * model signal names (v2, slipB1, ...). */
+typedef struct sh_meas_rec {
+	char name[SH_NAME_MAX];
+	bl_record *rec;
+	int nmap;
+	int *col;                   /* record column of each mapped signal */
+	char (*sig)[SH_NAME_MAX];   /* the model signal it is compared with */
+	double noise;               /* added synthetic noise (0: none) */
+} sh_meas_rec;
+
+typedef struct sh_meas {
+	int nrec;
+	sh_meas_rec **rec;
+	int refs;
+} sh_meas;
+
+int sh_meas_register(lfi_interp *in);
+/* Releases one reference to the module; the last frees the records. */
+void sh_meas_free(void *m);
+
+/* The record named by record= (default: the latest loaded). */
+sh_meas_rec *sh_meas_pick(lfi_interp *in, sh_meas *m, lfi_keys *k);
+/* The domain session, or NULL with the error set. */
+sh_session *sh_meas_session(lfi_interp *in);
+
+/* Parses the mapped signals of r against sys into sig[r->nmap]. */
+int sh_meas_signals(lfi_interp *in, const bl_system *sys, const sh_meas_rec *r, sh_signal *sig);
+/* Reads rtol=, atol=, method= into o (defaults of bl_run_opts). */
+lfi_status sh_meas_solver_keys(lfi_interp *in, lfi_keys *k, bl_run_opts *o);
+/* Integrates sys from rest at the record's times t[0..n-1] (t[0] >= 0)
+ * and stores the signals into y[c * n + i]; in (may be NULL) is polled for
+ * Ctrl-C. 0, or -1 with e set. */
+int sh_meas_simulate(const bl_system *sys, const bl_run_opts *base, const double *t, long n,
+		     const sh_signal *sig, int nsig, double *y, lfi_interp *in,
+		     bl_run_result *res, bl_err *e);
+/* A unit as a name suffix, as stats writes it: m/s -> mps. */
+const char *sh_meas_unit_suffix(const char *u, char *buf, size_t n);
+/* Makes a run from columns (t, y[c * n + i]) for plot and table. */
+sh_run *sh_meas_make_run(const char *name, const double *t, long n, const sh_signal *sig, int nsig,
+			 const double *y);
+
+/* Calibration parameters (sh_meas_param.c): fs fd d cr (law (31)), Fp,
+ * zeta, me, ke of every friction element. */
+int sh_meas_param_get(lfi_interp *in, const bl_model *m, const char *name, double *v, int argi);
+int sh_meas_param_set(lfi_interp *in, bl_model *m, const char *name, double v);
+extern const char *const sh_meas_param_names;
+
+#define SH_MEAS_CMD(name) lfi_status name(lfi_interp *in, int argc, char **argv, void *client)
+SH_MEAS_CMD(sh_cmd_record);
+SH_MEAS_CMD(sh_cmd_records);
+SH_MEAS_CMD(sh_cmd_compare);
+SH_MEAS_CMD(sh_cmd_calibrate);
+// SH_MEAS_CMD(sh_cmd_sensitivity);
+
+#endif

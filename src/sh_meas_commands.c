@@ -1,0 +1,113 @@
+/* sh_meas_commands.c: the table of measured-data commands and their help
+ * texts (the source of `help CMD`, completion and bladesh(7)). */
+#include "sh_meas.h"
+
+#include <stdlib.h>
+
+typedef struct sh_meas_cmd {
+	const char *name;
+	lfi_cmd_fn fn;
+	const char *synopsis;
+	const char *help;
+	const char *const *keys;
+} sh_meas_cmd;
+
+#define KEYS(...) ((const char *const[]){ __VA_ARGS__, NULL })
+
+static const sh_meas_cmd table[] = {
+	{ "record", sh_cmd_record,
+	  "record NAME file=PATH ?time=COLUMN? ?map={COLUMN SIGNAL ...}? ?noise=SIGMA? ?seed=N? ?min_samples=N?",
+	  "Loads a measured record and keeps it under NAME for compare, calibrate and sensitivity. The "
+	  "file holds one sample per line, numbers separated by blanks or commas; the last '#' line "
+	  "before the data is the header naming the columns, each as NAME or NAME/UNIT (as table "
+	  "writes them, '# t/s v2/m'); other '#' lines are comments. Time is the first column, or "
+	  "the one time= names, and must increase. map= pairs record columns with the model signals "
+	  "they measure (see signals); without it every other column is compared with the signal of "
+	  "its own name. noise= adds Gaussian noise of that standard deviation (in the column's "
+	  "unit) to the mapped columns, with seed= (default 1): synthetic records for testing an "
+	  "identification. A bad file is an error naming the file, the line and what is wrong: a "
+	  "ragged line, text, NaN or Inf in a number column, time not increasing, fewer than "
+	  "min_samples samples (default 8), an unknown column, or more memory than 1 GiB. "
+	  "Returns NAME.\n\n"
+	  "  record rig file=rig.csv map={v_shroud2 v2}",
+	  KEYS("file", "time", "map", "noise", "seed", "min_samples") },
+	{ "records", sh_cmd_records, "records",
+	  "Lists the loaded records: name, file, samples, first and last time, sampling rate, "
+	  "added noise and the map COLUMN:SIGNAL.",
+	  NULL },
+	{ "compare", sh_cmd_compare,
+	  "compare ?record=NAME? ?run=NAME? ?name=PREFIX? ?from=S? ?to=S? ?windows=LIST? ?decay_from=S? ?fmax=HZ? ?peaks=N? ?level=L? ?ftol=HZ? ?spectrum=BOOL? ?out=PATH? ?spectrum_out=PATH? ?freq_out=PATH? ?rtol=R? ?atol=A? ?method=bdf|bs23?",
+	  "Shows where and how the simulation misses a record (default the latest). The current "
+	  "model runs from rest at the record's own sample times (or run= names a run recorded at "
+	  "those times) and each mapped signal is compared in [from, to] (default the whole record). "
+	  "It prints name: value lines per signal SIG: rms_error, peak_error (and its time), "
+	  "rms_record, rel_rms_error in percent, the same for each window of windows={FROM TO ...}; "
+	  "for the record and the simulation, over the free decay from decay_from (default the "
+	  "switch-off of the excitation), the decay law of the amplitude envelope (viscous: "
+	  "exponential, coulomb: linear, ambiguous, other, or none), decay_rate (1/s) and zeta of the "
+	  "exponential fit, decay_slope of the linear one, their relative fit errors, the mean "
+	  "frequency, and beating (yes or no, depth and period); then the largest spectral peaks "
+	  "(Hann window, one-sided amplitude spectrum) of record and simulation, the record's peaks "
+	  "the simulation lacks (peaks_missing_in_sim) and those it has in excess "
+	  "(peaks_extra_in_sim), matched within ftol Hz (default 2 / window length) and a quarter "
+	  "of the amplitude, peaks above level (default 0.05) of the largest.\n\n"
+	  "The envelope is the peak of each half cycle between zero crossings. The decay law is the "
+	  "better of the two fits if its relative RMS misfit is at most 5 %, 'ambiguous' if the other "
+	  "is within a factor 1.5 of it, 'other' if neither fits, 'none' with fewer than four half "
+	  "cycles or less than 10 % decay.\n\n"
+	  "The record's sampling rate must exceed 2.5 times fmax (default the largest of the "
+	  "harmonic excitation and the lowest modes of the model), and the spectra need uniform "
+	  "sampling (spectrum=no skips them). out= writes record, simulation and residual as "
+	  "columns, spectrum_out= the three spectra, freq_out= the instantaneous frequency (from "
+	  "zero-crossing intervals) against amplitude. The runs PREFIX.rec, PREFIX.sim and "
+	  "PREFIX.res (default PREFIX: the record's name) are kept for plot and table. Returns the "
+	  "RMS error of the first signal.\n\n"
+	  "  compare record=rig windows={0 0.5 0.5 1.5}\n"
+	  "  plot run={rig.rec rig.sim} signals=v2 from=0.45 to=0.6",
+	  KEYS("record", "run", "name", "from", "to", "windows", "decay_from", "fmax", "peaks", "level", "ftol",
+	       "spectrum", "out", "spectrum_out", "freq_out", "rtol", "atol", "method") },
+	{ "calibrate", sh_cmd_calibrate,
+	  "calibrate params=LIST ?record=NAME? ?bounds={NAME {LO HI} ...}? ?from=S? ?to=S? ?step=REL? ?jacobian=central|forward? ?max_runs=N? ?set=BOOL? ?rtol=R? ?atol=A? ?method=bdf|bs23? ?quiet=BOOL?",
+	  "Fits the model parameters named in params= to a record (default the latest) by least "
+	  "squares over [from, to] (default the whole record), with Levenberg-Marquardt (MINPACK's "
+	  "lmder, C port). The parameters are fs fd d cr (the friction law (31) of every friction "
+	  "element), Fp (static pull), zeta (damping ratio), me and ke (mass and stiffness of the "
+	  "friction elements); they start from the model's values. Positivity is kept by fitting "
+	  "ln p; bounds={fd {0.05 1}} keep a parameter inside (LO, HI) by a smooth logistic "
+	  "transform. Each evaluation runs the model from rest at the record's times; the residual "
+	  "of each mapped signal is divided by its RMS in the window, so signals of different units "
+	  "weigh alike. The Jacobian is by finite differences of whole simulations (central by "
+	  "default, forward with jacobian=forward), step= relative to the parameter (default 0.01); "
+	  "the CVODES sensitivity Jacobian is not done yet.\n\n"
+	  "It prints, as name: value lines, each parameter's start, fitted value, standard error "
+	  "(from s^2 (J^T J)^-1 of the last Jacobian, s^2 the residual variance) and relative "
+	  "standard error; the RMS error of each signal before and after; the relative RMS of all; "
+	  "the number of solver runs, MINPACK's info and its meaning, the wall time; then the "
+	  "correlation matrix as a table. The fitted values stay in the model unless set=no; on "
+	  "failure the model keeps its parameters. Progress goes to standard error unless "
+	  "quiet=yes. Returns a list NAME VALUE ...\n\n"
+	  "  calibrate params={fd fs} bounds={fs {0.3 1.2}} to=0.4",
+	  KEYS("params", "record", "bounds", "from", "to", "step", "jacobian", "max_runs", "set", "rtol", "atol",
+	       "method", "quiet") },
+	{ NULL, NULL, NULL, NULL, NULL }
+};
+
+int sh_meas_register(lfi_interp *in)
+{
+	sh_meas *m = calloc(1, sizeof *m);
+	if (!m)
+		return -1;
+	m->refs = 1;
+	int rc = 0;
+	for (const sh_meas_cmd *c = table; c->name && rc == 0; c++) {
+		lfi_cmddef d = { .name = c->name, .fn = c->fn, .client = m, .synopsis = c->synopsis,
+				 .help = c->help, .keys = c->keys, .free_client = sh_meas_free };
+		m->refs++;
+		if (lfi_register(in, &d) != 0) {
+			m->refs--;
+			rc = -1;
+		}
+	}
+	sh_meas_free(m);
+	return rc;
+}
