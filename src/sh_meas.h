@@ -60,6 +60,6 @@ SH_MEAS_CMD(sh_cmd_record);
 SH_MEAS_CMD(sh_cmd_records);
 SH_MEAS_CMD(sh_cmd_compare);
 SH_MEAS_CMD(sh_cmd_calibrate);
-// SH_MEAS_CMD(sh_cmd_sensitivity);
+SH_MEAS_CMD(sh_cmd_sensitivity);
 
 #endif

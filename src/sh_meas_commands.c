@@ -89,6 +89,21 @@ static const sh_meas_cmd table[] = {
 	  "  calibrate params={fd fs} bounds={fs {0.3 1.2}} to=0.4",
 	  KEYS("params", "record", "bounds", "from", "to", "step", "jacobian", "max_runs", "set", "rtol", "atol",
 	       "method", "quiet") },
+	{ "sensitivity", sh_cmd_sensitivity,
+	  "sensitivity ?params=LIST? ?record=NAME? ?signals=LIST? ?duration=S? ?dt=S? ?step=H? ?name=NAME? ?out=-|PATH? ?rtol=R? ?atol=A? ?method=bdf|bs23?",
+	  "Computes how each signal responds to each parameter (default the four friction "
+	  "parameters fs fd d cr; the names of calibrate) over time, as p dy/dp, the change of the "
+	  "signal per relative change of the parameter, in the signal's unit. With record= it uses "
+	  "the record's times and mapped signals, otherwise signals= (default v of each shroud) "
+	  "every dt (default 1e-4 s) over duration (default 1 s), from rest. The derivative is by "
+	  "central differences of two simulations per parameter at p e^h and p e^-h, h = step "
+	  "(default 0.01); CVODES forward sensitivities are not done yet. Prints sens_rms and "
+	  "sens_peak of each signal and parameter as name: value lines, keeps the curves as the "
+	  "run NAME (default sens) with signals dSIG_dPARAM for plot and table, writes them with "
+	  "out=, and returns NAME. The model keeps its parameters.\n\n"
+	  "  sensitivity duration=0.3 signals=v2\n"
+	  "  plot run=sens signals={dv2_dfd dv2_dcr}",
+	  KEYS("params", "record", "signals", "duration", "dt", "step", "name", "out", "rtol", "atol", "method") },
 	{ NULL, NULL, NULL, NULL, NULL }
 };
 

@@ -1,0 +1,259 @@
+/* sh_meas_sens.c: sensitivity: how each signal responds to each model
+ * parameter over time, as the logarithmic derivative
+ *   S(t) = p dy/dp = dy / d ln p ~ (y(p e^h) - y(p e^-h)) / (2 h),
+ * in the unit of y (the change of y per relative change of p, so that
+ * parameters of different units compare). Central finite differences of
+ * two whole simulations per parameter, NOT CVODES forward sensitivities:
+ * the step h must be large against the integration error (rtol) and small
+ * against the curvature; h = 0.01 with rtol 1e-6 suits the paper's
+ * friction parameters. Keeps the result as a run for plot and table. */
+#include "sh_meas.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+static const lfi_keyspec sens_keys[] = {
+	{ "params", LFI_KEY_STRING, 0, NULL, "parameters (default fs fd d cr)" },
+	{ "record", LFI_KEY_STRING, 0, NULL, "take the times and signals of this record" },
+	{ "signals", LFI_KEY_STRING, 0, NULL, "signals (without record=; default v of each shroud)" },
+	{ "duration", LFI_KEY_DOUBLE, 0, NULL, "simulated time without record=, s (default 1)" },
+	{ "dt", LFI_KEY_DOUBLE, 0, NULL, "output interval without record=, s (default 1e-4)" },
+	{ "step", LFI_KEY_DOUBLE, 0, NULL, "relative step h (default 0.01)" },
+	{ "name", LFI_KEY_STRING, 0, NULL, "name of the run kept (default sens)" },
+	{ "out", LFI_KEY_STRING, 0, NULL, "table: - or a file (default none)" },
+	{ "rtol", LFI_KEY_DOUBLE, 0, NULL, "relative tolerance (default 1e-6)" },
+	{ "atol", LFI_KEY_DOUBLE, 0, NULL, "absolute tolerance (default 1e-10)" },
+	{ "method", LFI_KEY_ENUM, 0, "bdf|bs23", "integrator (default bdf)" },
+	{ NULL, 0, 0, NULL, NULL }
+};
+
+typedef struct sens {
+	lfi_interp *in;
+	sh_session *s;
+	bl_system *sys;
+	int np, nsig;
+	char **pname;
+	sh_signal *sig;
+	double *t, *y, *yp, *ym;   /* times; np * nsig columns; two scratch runs */
+	long n;
+	double h;
+	bl_run_opts o;
+} sens;
+
+/* Times and signals from record= or from duration=, dt=, signals=. */
+static lfi_status sens_times(sens *c, lfi_keys *k, sh_meas *m)
+{
+	if (lfi_keys_has(k, "record")) {
+		sh_meas_rec *r = sh_meas_pick(c->in, m, k);
+		if (!r)
+			return LFI_ERROR;
+		const bl_record *d = r->rec;
+		c->n = d->n;
+		c->nsig = r->nmap;
+		c->t = malloc((size_t)c->n * sizeof *c->t);
+		c->sig = calloc((size_t)c->nsig, sizeof *c->sig);
+		if (!c->t || !c->sig) {
+			lfi_error(c->in, "out of memory");
+			return LFI_ERROR;
+		}
+		memcpy(c->t, d->col[d->tcol], (size_t)c->n * sizeof *c->t);
+		return sh_meas_signals(c->in, c->sys, r, c->sig) ? LFI_ERROR : LFI_OK;
+	}
+	double dur, dt;
+	const char *list;
+	if (lfi_keys_double(c->in, k, "duration", 1, &dur) || lfi_keys_double(c->in, k, "dt", 1e-4, &dt) ||
+	    lfi_keys_string(c->in, k, "signals", NULL, &list))
+		return LFI_ERROR;
+	if (!(dur > 0 && dt > 0 && dur / dt < 1e8 && dur / dt >= 2)) {
+		lfi_keys_error(c->in, k, "dt", "duration %g s at dt %g s: need 2 ... 1e8 samples", dur, dt);
+		return LFI_ERROR;
+	}
+	c->n = (long)floor(dur / dt + 1e-9) + 1;
+	if (!(c->t = malloc((size_t)c->n * sizeof *c->t))) {
+		lfi_error(c->in, "out of memory");
+		return LFI_ERROR;
+	}
+	for (long i = 0; i < c->n; i++)
+		c->t[i] = i * dt;
+	char **w = NULL;
+	int nw = 0;
+	if (!list) {
+		c->nsig = c->sys->nblades;
+		if (!(c->sig = calloc((size_t)c->nsig, sizeof *c->sig)))
+			return LFI_ERROR;
+		for (int b = 0; b < c->nsig; b++) {
+			char nm[32];
+			snprintf(nm, sizeof nm, "v%d", b + 1);
+			snprintf(c->sig[b].name, sizeof c->sig[b].name, "%s", nm);
+			if (sh_signal_parse(c->in, c->sys, nm, &c->sig[b], -1))
+				return LFI_ERROR;
+		}
+		return LFI_OK;
+	}
+	if ((nw = lfi_list_split(c->in, list, &w)) < 0)
+		return LFI_ERROR;
+	lfi_status st = LFI_ERROR;
+	if (nw == 0 || !(c->sig = calloc((size_t)nw, sizeof *c->sig))) {
+		lfi_keys_error(c->in, k, "signals", "expected at least one signal name");
+		goto out;
+	}
+	for (c->nsig = 0; c->nsig < nw; c->nsig++) {
+		snprintf(c->sig[c->nsig].name, sizeof c->sig[c->nsig].name, "%s", w[c->nsig]);
+		if (sh_signal_parse(c->in, c->sys, w[c->nsig], &c->sig[c->nsig], -1))
+			goto out;
+	}
+	st = LFI_OK;
+out:
+	lfi_list_free(w, nw);
+	return st;
+}
+
+/* One simulation with parameter q at value v into y. */
+static lfi_status sens_sim(sens *c, int q, double v, double *y)
+{
+	bl_err e = { "" };
+	if (sh_meas_param_set(c->in, c->s->model, c->pname[q], v))
+		return LFI_ERROR;
+	bl_system *sys = bl_assemble(c->s->model, &e);
+	bl_run_result rr;
+	int rc = !sys || sh_meas_simulate(sys, &c->o, c->t, c->n, c->sig, c->nsig, y, c->in, &rr, &e);
+	bl_system_free(sys);
+	if (rc) {
+		lfi_error(c->in, "sensitivity: %s = %g: %s", c->pname[q], v, e.msg);
+		return LFI_ERROR;
+	}
+	return LFI_OK;
+}
+
+static lfi_status sens_all(sens *c)
+{
+	size_t col = (size_t)c->n;
+	for (int q = 0; q < c->np; q++) {
+		double p;
+		if (sh_meas_param_get(c->in, c->s->model, c->pname[q], &p, -1))
+			return LFI_ERROR;
+		lfi_status st = sens_sim(c, q, p * exp(c->h), c->yp);
+		if (st == LFI_OK)
+			st = sens_sim(c, q, p * exp(-c->h), c->ym);
+		sh_meas_param_set(c->in, c->s->model, c->pname[q], p);   /* restore */
+		if (st)
+			return st;
+		for (int j = 0; j < c->nsig; j++)
+			for (size_t i = 0; i < col; i++)
+				c->y[((size_t)j * c->np + q) * col + i] = (c->yp[j * col + i] - c->ym[j * col + i]) / (2 * c->h);
+		fprintf(stderr, "sensitivity: %s done (2 runs)\n", c->pname[q]);
+	}
+	return LFI_OK;
+}
+
+/* The run kept: column (j, q) named dSIG_dPARAM, in the unit of SIG. */
+static lfi_status sens_keep(sens *c, const char *name, const char *out)
+{
+	int nc = c->nsig * c->np;
+	sh_signal *sg = calloc((size_t)nc, sizeof *sg);
+	if (!sg) {
+		lfi_error(c->in, "out of memory");
+		return LFI_ERROR;
+	}
+	char buf[32], ub[32];
+	for (int j = 0; j < c->nsig; j++)
+		for (int q = 0; q < c->np; q++) {
+			sh_signal *g = &sg[j * c->np + q];
+			*g = c->sig[j];
+			snprintf(g->name, sizeof g->name, "d%.20s_d%.20s", c->sig[j].name, c->pname[q]);
+			const double *y = c->y + (size_t)(j * c->np + q) * c->n;
+			double sq = 0, pk = 0;
+			for (long i = 0; i < c->n; i++)
+				sq += y[i] * y[i], pk = fmax(pk, fabs(y[i]));
+			sh_meas_unit_suffix(c->sig[j].unit, ub, sizeof ub);
+			printf("sens_rms_%s_%s_%s: %s\n", c->sig[j].name, c->pname[q], ub,
+			       lfi_format_double(c->in, sqrt(sq / c->n), buf));
+			printf("sens_peak_%s_%s_%s: %s\n", c->sig[j].name, c->pname[q], ub, lfi_format_double(c->in, pk, buf));
+		}
+	sh_run *r = sh_meas_make_run(name, c->t, c->n, sg, nc, c->y);
+	free(sg);
+	if (!r || sh_put_run(c->s, r)) {
+		sh_run_free(r);
+		lfi_error(c->in, "out of memory");
+		return LFI_ERROR;
+	}
+	if (!out)
+		return LFI_OK;
+	char err[600];
+	sh_afile *f = sh_afile_open(out, err, sizeof err);
+	int *cols = malloc((size_t)nc * sizeof *cols);
+	if (!f || !cols) {
+		free(cols);
+		if (f)
+			sh_afile_abort(f);
+		lfi_error(c->in, "%s", f ? "out of memory" : err);
+		return LFI_ERROR;
+	}
+	for (int i = 0; i < nc; i++)
+		cols[i] = i;
+	int bad = sh_run_write(f, r, cols, nc, -INFINITY, INFINITY);
+	free(cols);
+	if (bad) {
+		sh_afile_abort(f);
+		lfi_error(c->in, "cannot write '%s'", out);
+		return LFI_ERROR;
+	}
+	if (sh_afile_commit(f, err, sizeof err)) {
+		lfi_error(c->in, "%s", err);
+		return LFI_ERROR;
+	}
+	return LFI_OK;
+}
+
+SH_MEAS_CMD(sh_cmd_sensitivity)
+{
+	sh_meas *m = client;
+	lfi_keys *k = lfi_keys_parse(in, argc, argv, 1, sens_keys, 0, 0);
+	if (!k)
+		return LFI_ERROR;
+	lfi_status st = LFI_ERROR;
+	sens c;
+	memset(&c, 0, sizeof c);
+	c.in = in;
+	const char *plist, *name, *out;
+	if (!(c.s = sh_meas_session(in)) || !(c.sys = sh_assemble(in, c.s)) ||
+	    lfi_keys_string(in, k, "params", "fs fd d cr", &plist) || lfi_keys_string(in, k, "name", "sens", &name) ||
+	    lfi_keys_string(in, k, "out", NULL, &out) || lfi_keys_double(in, k, "step", 0.01, &c.h) ||
+	    sh_meas_solver_keys(in, k, &c.o) || !sh_name_ok(in, name, 1) || sens_times(&c, k, m))
+		goto done;
+	if (!(c.h > 1e-8 && c.h < 0.5)) {
+		lfi_keys_error(in, k, "step", "got %g; must lie in (1e-8, 0.5)", c.h);
+		goto done;
+	}
+	if ((c.np = lfi_list_split(in, plist, &c.pname)) <= 0) {
+		if (c.np == 0)
+			lfi_keys_error(in, k, "params", "expected at least one of %s", sh_meas_param_names);
+		c.np = 0;
+		goto done;
+	}
+	for (int q = 0; q < c.np; q++) {
+		double v;
+		if (sh_meas_param_get(in, c.s->model, c.pname[q], &v, -1))
+			goto done;
+	}
+	size_t col = (size_t)c.n;
+	c.y = malloc(col * c.nsig * c.np * sizeof *c.y);
+	c.yp = malloc(col * c.nsig * sizeof *c.yp);
+	c.ym = malloc(col * c.nsig * sizeof *c.ym);
+	if (!c.y || !c.yp || !c.ym) {
+		lfi_error(in, "out of memory");
+		goto done;
+	}
+	if (sens_all(&c) || sens_keep(&c, name, out))
+		goto done;
+	lfi_set_result(in, name);
+	st = LFI_OK;
+done:
+	if (c.pname)
+		lfi_list_free(c.pname, c.np);
+	free(c.t), free(c.y), free(c.yp), free(c.ym), free(c.sig);
+	bl_system_free(c.sys);
+	lfi_keys_free(k);
+	return st;
+}
