@@ -100,3 +100,12 @@ if script task1-load scripts/paper-task1-load.bsh duration=${LOAD_DURATION:-1}; 
 	rows=$(grep -c '^[0-9]' "$tmp/task1-load.out")
 	check task1-load-table "$rows >= 8"
 fi
+
+# A tuned ring under a magnet that alternates the force blade to blade
+# (sigma = pi, 60 blades): by cyclic symmetry every blade moves alike.
+if script ring60 scripts/ring60.bsh duration=0.05; then
+	o=$tmp/ring60.out
+	hi=$(fig "$o" peak_v_max_m) lo=$(fig "$o" peak_v_min_m)
+	check ring60-sixty-blades "$(grep -c '^peak_v[0-9]*_m:' "$o") == 60"
+	check ring60-cyclic-symmetry "$lo > 0 && ($hi - $lo) < 1e-6 * $hi"
+fi
