@@ -42,7 +42,7 @@ fi
 # is reported before the run, naming the file, and nothing is created.
 "$bin" -c "reference; run duration=0.01 quiet=yes out=$tmp/x.dat/y.dat" >/dev/null 2>"$tmp/err2"
 rc=$?
-if [ $rc = 1 ] && grep -q "cannot write '$tmp/x.dat/y.dat'" "$tmp/err2" && grep -q "^run duration=" "$tmp/err2" -v; then
+if [ $rc = 1 ] && grep -q "cannot write '$tmp/x.dat/y.dat'" "$tmp/err2"; then
 	pass unwritable-path-reported
 else
 	fail unwritable-path-reported "status $rc: $(head -n 1 "$tmp/err2")"
