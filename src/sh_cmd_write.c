@@ -1,6 +1,7 @@
 /* sh_cmd_write.c: the `write` command (text to a file, keeping stdout for
  * data that goes down a pipe). */
 #include "sh_commands.h"
+#include "sh_bl.h"
 
 #include <errno.h>
 #include <stdio.h>
@@ -45,22 +46,45 @@ static int put_words(FILE *f, const text_words *t, int newline)
 	return 0;
 }
 
+/* Copies the file at path (if it exists) to f, for append=yes. */
+static int copy_old(FILE *f, const char *path)
+{
+	FILE *old = fopen(path, "rb");
+	if (!old)
+		return errno == ENOENT ? 0 : -1;
+	char buf[65536];
+	size_t n;
+	int rc = 0;
+	while (rc == 0 && (n = fread(buf, 1, sizeof buf, old)) > 0)
+		if (fwrite(buf, 1, n, f) != n)
+			rc = -1;
+	if (ferror(old))
+		rc = -1;
+	fclose(old);
+	return rc;
+}
+
+/* The file is written whole under a temporary name and renamed into place
+ * (sh_afile), so a failure never leaves it half written; append=yes copies
+ * the old contents first. */
 static lfi_status write_file(lfi_interp *in, lfi_keys *k, const text_words *t,
 			     const char *path, int append, int newline)
 {
-	FILE *f = fopen(path, append ? "a" : "w");
+	char err[600];
+	sh_afile *f = sh_afile_open(path, err, sizeof err);
 	if (!f) {
-		lfi_keys_error(in, k, "file", "cannot open '%s': %s", path, strerror(errno));
+		lfi_keys_error(in, k, "file", "%s", err);
 		return LFI_ERROR;
 	}
-	int rc = put_words(f, t, newline);
-	int err = errno;
-	if (fclose(f) != 0 && rc == 0) {
-		rc = -1;
-		err = errno;
+	if ((append && copy_old(sh_afile_stream(f), path) != 0) ||
+	    put_words(sh_afile_stream(f), t, newline) != 0) {
+		int e = errno;
+		sh_afile_abort(f);
+		lfi_keys_error(in, k, "file", "cannot write '%s': %s", path, strerror(e));
+		return LFI_ERROR;
 	}
-	if (rc != 0) {
-		lfi_keys_error(in, k, "file", "cannot write '%s': %s", path, strerror(err));
+	if (sh_afile_commit(f, err, sizeof err) != 0) {
+		lfi_keys_error(in, k, "file", "%s", err);
 		return LFI_ERROR;
 	}
 	lfi_set_result(in, "");
