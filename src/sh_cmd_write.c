@@ -4,6 +4,9 @@
 #include "sh_bl.h"
 
 #include <errno.h>
+#include <unistd.h>
+#include <stdlib.h>
+#include <fcntl.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -46,38 +49,56 @@ static int put_words(FILE *f, const text_words *t, int newline)
 	return 0;
 }
 
-/* Copies the file at path (if it exists) to f, for append=yes. */
-static int copy_old(FILE *f, const char *path)
+/* append=yes: the text is built in memory and added with one write(2) on
+ * an O_APPEND descriptor, so the file holds either all of it or none (a
+ * copy of the whole file at every append would make loops quadratic). */
+static int append_text(const char *path, const text_words *t, int newline)
 {
-	FILE *old = fopen(path, "rb");
-	if (!old)
-		return errno == ENOENT ? 0 : -1;
-	char buf[65536];
-	size_t n;
-	int rc = 0;
-	while (rc == 0 && (n = fread(buf, 1, sizeof buf, old)) > 0)
-		if (fwrite(buf, 1, n, f) != n)
-			rc = -1;
-	if (ferror(old))
-		rc = -1;
-	fclose(old);
-	return rc;
+	char *buf = NULL;
+	size_t len = 0;
+	FILE *m = open_memstream(&buf, &len);
+	if (!m)
+		return -1;
+	int rc = put_words(m, t, newline);
+	if (fclose(m) != 0 || rc != 0) {
+		free(buf);
+		return -1;
+	}
+	int fd = open(path, O_WRONLY | O_APPEND | O_CREAT, 0666);
+	if (fd < 0) {
+		free(buf);
+		return -1;
+	}
+	ssize_t w = write(fd, buf, len);
+	int e = errno;
+	free(buf);
+	if (close(fd) != 0 || w != (ssize_t)len) {
+		errno = w >= 0 && w != (ssize_t)len ? EIO : e;
+		return -1;
+	}
+	return 0;
 }
 
 /* The file is written whole under a temporary name and renamed into place
- * (sh_afile), so a failure never leaves it half written; append=yes copies
- * the old contents first. */
+ * (sh_afile), so a failure never leaves it half written. */
 static lfi_status write_file(lfi_interp *in, lfi_keys *k, const text_words *t,
 			     const char *path, int append, int newline)
 {
 	char err[600];
+	if (append) {
+		if (append_text(path, t, newline) != 0) {
+			lfi_keys_error(in, k, "file", "cannot write '%s': %s", path, strerror(errno));
+			return LFI_ERROR;
+		}
+		lfi_set_result(in, "");
+		return LFI_OK;
+	}
 	sh_afile *f = sh_afile_open(path, err, sizeof err);
 	if (!f) {
 		lfi_keys_error(in, k, "file", "%s", err);
 		return LFI_ERROR;
 	}
-	if ((append && copy_old(sh_afile_stream(f), path) != 0) ||
-	    put_words(sh_afile_stream(f), t, newline) != 0) {
+	if (put_words(sh_afile_stream(f), t, newline) != 0) {
 		int e = errno;
 		sh_afile_abort(f);
 		lfi_keys_error(in, k, "file", "cannot write '%s': %s", path, strerror(e));
