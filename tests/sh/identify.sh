@@ -1,0 +1,116 @@
+#!/bin/sh
+# tests/sh/identify.sh: identification end to end (issue #5). bladesh makes
+# a synthetic record on the identification rig of MODEL.md section 7 (n = 0,
+# F_p = 10 N, 15 N at f1 on both blades in opposite phase) with a known
+# change, f_d = 0.25 instead of 0.3, and record adds Gaussian noise with a
+# fixed seed. compare must show the miss; calibrate must recover f_d within
+# its stated confidence (3 standard errors), bring the RMS error down to the
+# noise, and the fit on the first half must predict the second half (data
+# not used for the fit). Shortened for test time: switch-off at 0.15 s
+# instead of 0.5 s, record to 0.4 s instead of 1.5 s, at 10 kHz.
+
+bin=$(pwd)/bladesh
+tmp=$(mktemp -d "${TMPDIR:-/tmp}/bladesh-identify.XXXXXX") || { echo "FAIL identify-tmpdir"; exit 1; }
+trap 'rm -rf "$tmp"' EXIT
+pass() { echo "PASS $1"; }
+fail() { echo "FAIL $1: $2"; }
+fig() { awk -v n="$2:" '$1 == n { print $2; exit }' "$1"; }
+check() {
+	if awk "BEGIN { exit !($2) }" </dev/null; then pass "$1"; else fail "$1" "$2"; fi
+}
+
+noise=2e-6
+cat >"$tmp/rig.bsh" <<BSH
+reference blades=2
+friction-element pull=10
+excite harmonic amplitude=15 frequency=131.65 phase_deg=180 off=0.15
+friction fd=0.25
+run name=truth duration=0.4 dt=1e-4 record={v2} out=$tmp/rig.dat quiet=yes
+friction fd=0.3
+record rig file=$tmp/rig.dat noise=$noise seed=5
+BSH
+
+# The miss: the reference f_d = 0.3 against the record.
+cat "$tmp/rig.bsh" >"$tmp/compare.bsh"
+cat >>"$tmp/compare.bsh" <<BSH
+compare windows={0 0.15 0.15 0.4} out=$tmp/cmp.dat
+plot run={rig.rec rig.sim} signals=v2 script=$tmp/plot.gp png=$tmp/plot.png
+BSH
+if "$bin" "$tmp/compare.bsh" >"$tmp/compare.out" 2>"$tmp/compare.err"; then
+	o=$tmp/compare.out
+	check compare-miss "$(fig "$o" rel_rms_error_v2_percent) > 5"
+	check compare-windows "$(fig "$o" window1_rms_error_v2_m) > 0 && $(fig "$o" window2_rms_error_v2_m) > 0"
+	check compare-decay-window "$(fig "$o" decay_from_s) == 0.15"
+	check compare-freq "$(fig "$o" freq_record_v2_hz) > 120 && $(fig "$o" freq_record_v2_hz) < 140"
+	check compare-peaks "$(fig "$o" peaks_record_v2_hz) > 125 && $(fig "$o" peaks_record_v2_hz) < 140"
+	rows=$(grep -vc '^#' "$tmp/cmp.dat")
+	check compare-table "$rows == 4001"
+	check compare-table-header "\"$(head -n 1 "$tmp/cmp.dat")\" == \"# t/s v2_rec/m v2_sim/m v2_res/m\""
+	if [ -s "$tmp/plot.gp" ] || [ -s "$tmp/plot.png" ]; then pass compare-plot; else fail compare-plot "no plot script or picture"; fi
+else
+	fail compare "exit status $?: $(tail -n 3 "$tmp/compare.err" | tr '\n' '|')"
+fi
+
+# Calibrate f_d on the whole record.
+cat "$tmp/rig.bsh" >"$tmp/cal.bsh"
+echo "calibrate params=fd quiet=yes" >>"$tmp/cal.bsh"
+if "$bin" "$tmp/cal.bsh" >"$tmp/cal.out" 2>"$tmp/cal.err"; then
+	o=$tmp/cal.out
+	fd=$(fig "$o" fd) se=$(fig "$o" fd_se)
+	echo "# identify: fd = $fd +- $se (true 0.25), rms $(fig "$o" rms_before_v2_m) -> $(fig "$o" rms_after_v2_m) m, $(fig "$o" solver_runs) runs, $(fig "$o" wall_s) s" >&2
+	check calibrate-fd-within-3se "($fd - 0.25)^2 <= 9 * $se^2"
+	check calibrate-se-sane "$se > 0 && $se < 0.005"
+	check calibrate-rms-to-noise "$(fig "$o" rms_after_v2_m) < 1.2 * $noise && $(fig "$o" rms_after_v2_m) > 0.8 * $noise"
+	check calibrate-rms-gain "$(fig "$o" rms_before_v2_m) > 10 * $(fig "$o" rms_after_v2_m)"
+	check calibrate-runs "$(fig "$o" solver_runs) <= 30"
+	check calibrate-corr "\"$(grep '^fd ' "$o")\" == \"fd 1.0000\""
+else
+	fail calibrate "exit status $?: $(tail -n 3 "$tmp/cal.err" | tr '\n' '|')"
+fi
+
+# Fit on [0, 0.2] s, judge on (0.2, 0.4] s: the gain holds on unseen data.
+cat "$tmp/rig.bsh" >"$tmp/val.bsh"
+cat >>"$tmp/val.bsh" <<'BSH'
+set before [compare from=0.2 spectrum=no]
+calibrate params=fd to=0.2 quiet=yes
+set after [compare from=0.2 spectrum=no]
+puts "holdout_before_m: $before"
+puts "holdout_after_m: $after"
+BSH
+if "$bin" "$tmp/val.bsh" >"$tmp/val.out" 2>"$tmp/val.err"; then
+	o=$tmp/val.out
+	check holdout-gain "$(fig "$o" holdout_after_m) < 0.1 * $(fig "$o" holdout_before_m)"
+	check holdout-to-noise "$(fig "$o" holdout_after_m) < 1.5 * $noise"
+else
+	fail holdout "exit status $?: $(tail -n 3 "$tmp/val.err" | tr '\n' '|')"
+fi
+
+# A wrong start outside bounds, an unknown parameter: errors, model kept.
+cat "$tmp/rig.bsh" >"$tmp/bad.bsh"
+echo "calibrate params=fd bounds={fd {0.4 0.9}}" >>"$tmp/bad.bsh"
+"$bin" "$tmp/bad.bsh" >/dev/null 2>"$tmp/bad.err"
+if [ $? -ne 0 ] && grep -q "not strictly inside its bounds" "$tmp/bad.err"; then pass calibrate-bounds-start; else
+	fail calibrate-bounds-start "$(tr '\n' '|' <"$tmp/bad.err")"; fi
+cat "$tmp/rig.bsh" >"$tmp/bad.bsh"
+echo "calibrate params=mu" >>"$tmp/bad.bsh"
+"$bin" "$tmp/bad.bsh" >/dev/null 2>"$tmp/bad.err"
+if [ $? -ne 0 ] && grep -q "unknown parameter 'mu': expected one of fs fd d cr Fp zeta me ke" "$tmp/bad.err"; then
+	pass calibrate-unknown-param; else fail calibrate-unknown-param "$(tr '\n' '|' <"$tmp/bad.err")"; fi
+
+# Sensitivity of v2 to the four friction parameters, kept as a run.
+cat >"$tmp/sens.bsh" <<'BSH'
+reference blades=2
+friction-element pull=10
+excite harmonic amplitude=15 frequency=131.65 phase_deg=180
+sensitivity duration=0.05 signals=v2
+table run=sens from=0.05
+BSH
+if "$bin" "$tmp/sens.bsh" >"$tmp/sens.out" 2>"$tmp/sens.err"; then
+	o=$tmp/sens.out
+	check sens-fd "$(fig "$o" sens_rms_v2_fd_m) > 0"
+	check sens-fs "$(fig "$o" sens_rms_v2_fs_m) > 0"
+	check sens-cr-small "$(fig "$o" sens_rms_v2_cr_m) < 0.1 * $(fig "$o" sens_rms_v2_fd_m)"
+	check sens-table "\"$(grep '^# t' "$o")\" == \"# t/s dv2_dfs/m dv2_dfd/m dv2_dd/m dv2_dcr/m\""
+else
+	fail sens "exit status $?: $(tail -n 3 "$tmp/sens.err" | tr '\n' '|')"
+fi
