@@ -46,7 +46,9 @@ const sh_command sh_command_table[] = {
 	  "append=yes adds to the end of an existing file instead of replacing "
 	  "it (default no). newline=no leaves out the newline that otherwise ends "
 	  "the text (default yes). The file is created if needed; failing to open "
-	  "or write it is an error.\n\n"
+	  "or write it is an error. A new or replaced file is written under a "
+	  "temporary name and renamed when complete, so it is never left half "
+	  "written; with append=yes the text is added in a single write.\n\n"
 	  "  write file=modes.dat append=yes \"$n $f\"\n"
 	  "  write file=plot.gp -- set xrange \\[0:$t\\]",
 	  sh_write_keys, NULL },
