@@ -78,4 +78,6 @@ clean:
 	rm -rf $(B) bladesh
 
 .PHONY: all check bench figures man install clean tests-build
+# keep the objects of the test harness between test binaries
+.SECONDARY:
 -include $(shell find $(B) -name '*.d' 2>/dev/null)
