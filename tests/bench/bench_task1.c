@@ -9,8 +9,9 @@
  * about it). Lines task1_cbK_* and ring60_eN_cbK_* are the Craig-Bampton
  * reduced model (bl_reduce.h, K fixed-interface modes per blade); their
  * errors are measured against the FULL model's tight reference, so they
- * include the truncation error of the reduction. Wall times of the cb lines
- * are the minimum of BENCH_REPEAT runs (default 3). */
+ * include the truncation error of the reduction. Wall times of the task-1
+ * and cb lines are the minimum of BENCH_REPEAT runs (default 3), those of
+ * the full ring of BENCH_RING_REPEAT (default 1). */
 #include "bl_model.h"
 #include "bl_integrate.h"
 #include "bl_friction.h"
@@ -127,6 +128,14 @@ static bl_run_result run_min(const bl_system *s, bl_method meth, double rtol, do
 	return best;
 }
 
+/* The full ring runs are long: BENCH_RING_REPEAT (default 1) of them. */
+static int ring_repeats(void)
+{
+	const char *r = getenv("BENCH_RING_REPEAT");
+	int n = r ? atoi(r) : 1;
+	return n > 0 ? n : 1;
+}
+
 static bl_reduction *reduce(const bl_system *s, int K, double *wall)
 {
 	bl_err e;
@@ -146,7 +155,7 @@ static void bench_cb_task1(const bl_system *s, const rec *ref, double rtol, doub
 {
 	int ks[6] = { 2, 3, 4, 6, 8, 12 };
 	for (int q = 0; q < 6; q++) {
-		int K = ks[q], nrep = K == 6 ? repeats() : 1;
+		int K = ks[q], nrep = repeats();
 		double tred;
 		bl_reduction *r = reduce(s, K, &tred);
 		const bl_system *rs = bl_reduction_system(r);
@@ -168,33 +177,46 @@ static void bench_cb_task1(const bl_system *s, const rec *ref, double rtol, doub
 		printf("task1_cb%d_bs23_steps: %ld\n", K, rs3.stats.steps);
 		printf("task1_cb%d_bs23_rhs_evals: %ld\n", K, rs3.stats.rhs_evals);
 		printf("task1_cb%d_bs23_err_test_fails: %ld\n", K, rs3.stats.err_test_fails);
-		if (K == 6)
+		if (K == 6) {
 			printf("task1_cb6_bs23_energy_balance_rel: %.3g\n",
 			       fabs(rs3.energy.balance) / fabs(rs3.energy.work));
+			bl_run_result x = run_min(rs, BL_METHOD_BDF, rtol, atol, 1, 0, 1.0, &a, nrep);
+			printf("task1_cb6_bdf_events_wall_s: %.3f\n", x.wall_s);
+			printf("task1_cb6_bdf_events_rel_err_vs_full: %.3g\n", rel_err(&a, ref));
+			printf("task1_cb6_bdf_events_steps: %ld\n", x.stats.steps);
+			x = run_min(rs, BL_METHOD_BS23, rtol, atol, 1, 0, 1.0, &a, nrep);
+			printf("task1_cb6_bs23_events_wall_s: %.3f\n", x.wall_s);
+			printf("task1_cb6_bs23_events_rel_err_vs_full: %.3g\n", rel_err(&a, ref));
+			printf("task1_cb6_bs23_events_steps: %ld\n", x.stats.steps);
+		}
 		free(a.v);
 		bl_reduction_free(r);
 	}
 }
 
-/* The ring reduced to K = 6 modes per blade, BDF and BS23 at the bench
- * tolerances; v2 compared with the full model's BDF run at the same
+/* The ring reduced to K modes per blade, BS23 (and BDF if bdf) at the
+ * bench tolerances; v2 compared with the full model's BDF run at the same
  * tolerances (no tight reference for the ring: labelled diff_vs_full_bdf). */
-static void bench_cb_ring(const bl_system *sr, int nel, const rec *full, double rtol, double atol, double tr)
+static void bench_cb_ring(const bl_system *sr, int nel, int K, int bdf, const rec *full, double rtol,
+			  double atol, double tr)
 {
 	double tred;
-	bl_reduction *r = reduce(sr, 6, &tred);
+	bl_reduction *r = reduce(sr, K, &tred);
 	const bl_system *rs = bl_reduction_system(r);
 	rec a = new_rec(rs);
-	printf("ring60_e%d_cb6_states: %lld\n", nel, (long long)(2 * rs->n));
-	printf("ring60_e%d_cb6_reduce_s: %.4f\n", nel, tred);
-	bl_run_result q = run_min(rs, BL_METHOD_BDF, rtol, atol, 0, 0, tr, &a, repeats());
-	printf("ring60_e%d_cb6_bdf_wall_s: %.3f\n", nel, q.wall_s);
-	printf("ring60_e%d_cb6_bdf_steps: %ld\n", nel, q.stats.steps);
-	printf("ring60_e%d_cb6_bdf_diff_vs_full_bdf: %.3g\n", nel, rel_err(&a, full));
+	printf("ring60_e%d_cb%d_states: %lld\n", nel, K, (long long)(2 * rs->n));
+	printf("ring60_e%d_cb%d_reduce_s: %.4f\n", nel, K, tred);
+	bl_run_result q;
+	if (bdf) {
+		q = run_min(rs, BL_METHOD_BDF, rtol, atol, 0, 0, tr, &a, repeats());
+		printf("ring60_e%d_cb%d_bdf_wall_s: %.3f\n", nel, K, q.wall_s);
+		printf("ring60_e%d_cb%d_bdf_steps: %ld\n", nel, K, q.stats.steps);
+		printf("ring60_e%d_cb%d_bdf_diff_vs_full_bdf: %.3g\n", nel, K, rel_err(&a, full));
+	}
 	q = run_min(rs, BL_METHOD_BS23, rtol, atol, 0, 0, tr, &a, repeats());
-	printf("ring60_e%d_cb6_bs23_wall_s: %.3f\n", nel, q.wall_s);
-	printf("ring60_e%d_cb6_bs23_steps: %ld\n", nel, q.stats.steps);
-	printf("ring60_e%d_cb6_bs23_diff_vs_full_bdf: %.3g\n", nel, rel_err(&a, full));
+	printf("ring60_e%d_cb%d_bs23_wall_s: %.3f\n", nel, K, q.wall_s);
+	printf("ring60_e%d_cb%d_bs23_steps: %ld\n", nel, K, q.stats.steps);
+	printf("ring60_e%d_cb%d_bs23_diff_vs_full_bdf: %.3g\n", nel, K, rel_err(&a, full));
 	fflush(stdout);
 	free(a.v);
 	bl_reduction_free(r);
@@ -203,6 +225,7 @@ static void bench_cb_ring(const bl_system *sr, int nel, const rec *full, double 
 int main(void)
 {
 	double rtol = 3e-3, atol = 1e-8;   /* the accuracy class of the bench: v2 error < 1e-3 */
+	int nrep = repeats();
 	setvbuf(stdout, NULL, _IOLBF, 0);
 	bl_system *s = build(2, 0, 5, 2.0);
 	rec ref = new_rec(s), a = new_rec(s);
@@ -213,13 +236,13 @@ int main(void)
 
 	/* BDF: default order limit 3 without and with events, and order 5, at the
 	   same tolerances; the default (order 3, events off) is task1_bdf */
-	bl_run_result rb0 = run(s, BL_METHOD_BDF, rtol, atol, 0, 0, 1.0, &a);
+	bl_run_result rb0 = run_min(s, BL_METHOD_BDF, rtol, atol, 0, 0, 1.0, &a, nrep);
 	double eb0 = rel_err(&a, &ref);
-	bl_run_result rb1 = run(s, BL_METHOD_BDF, rtol, atol, 1, 0, 1.0, &a);
+	bl_run_result rb1 = run_min(s, BL_METHOD_BDF, rtol, atol, 1, 0, 1.0, &a, nrep);
 	double eb1 = rel_err(&a, &ref);
-	bl_run_result rb5 = run(s, BL_METHOD_BDF, rtol, atol, 0, 5, 1.0, &a);
+	bl_run_result rb5 = run_min(s, BL_METHOD_BDF, rtol, atol, 0, 5, 1.0, &a, nrep);
 	double eb5 = rel_err(&a, &ref);
-	bl_run_result rb6 = run(s, BL_METHOD_BDF, rtol, atol, 1, 5, 1.0, &a);
+	bl_run_result rb6 = run_min(s, BL_METHOD_BDF, rtol, atol, 1, 5, 1.0, &a, nrep);
 	double eb6 = rel_err(&a, &ref);
 	printf("task1_bdf_rtol: %.3g\n", rtol);
 	printf("task1_bdf_atol: %.3g\n", atol);
@@ -253,7 +276,7 @@ int main(void)
 	double rt = rtol, at = atol, es = 0;
 	bl_run_result rs;
 	for (int k = 0; k < 4; k++) {
-		rs = run(s, BL_METHOD_BS23, rt, at, 0, 0, 1.0, &a);
+		rs = run_min(s, BL_METHOD_BS23, rt, at, 0, 0, 1.0, &a, nrep);
 		es = rel_err(&a, &ref);
 		if (es >= eb) break;
 		rt *= 3; at *= 3;
@@ -289,13 +312,14 @@ int main(void)
 	for (int k = 0; k < 2; k++) {
 		bl_system *sr = build(60, 1, nels[k], 2.0);
 		rec rf = new_rec(sr);
-		bl_run_result q = run(sr, BL_METHOD_BDF, rtol, atol, 0, 0, tr, &rf);
+		bl_run_result q = run_min(sr, BL_METHOD_BDF, rtol, atol, 0, 0, tr, &rf, ring_repeats());
 		printf("ring60_e%d_states: %lld\n", nels[k], (long long)(2 * sr->n));
 		printf("ring60_e%d_sim_s: %g\n", nels[k], tr);
 		printf("ring60_e%d_wall_s: %.3f\n", nels[k], q.wall_s);
 		printf("ring60_e%d_steps: %ld\n", nels[k], q.stats.steps);
 		fflush(stdout);
-		bench_cb_ring(sr, nels[k], &rf, rtol, atol, tr);
+		bench_cb_ring(sr, nels[k], 6, 1, &rf, rtol, atol, tr);
+		bench_cb_ring(sr, nels[k], 4, 0, &rf, rtol, atol, tr);
 		free(rf.v);
 		bl_system_free(sr);
 	}
