@@ -45,25 +45,25 @@ static int is_blank(char c)
 	return c == ' ' || c == '\t' || c == '\r';
 }
 
-/* Splits s in place into fields[]: at commas if the line has one (CSV: a
- * field may be empty, blanks around it are dropped), else at blanks.
- * Returns the count; stores at most max (a count > max means too many). */
-static int split_fields(char *s, char **fields, int max)
+/* Splits s in place into fields[]: at commas if csv (a field may be empty,
+ * blanks around it are dropped), else at blanks. Returns the count; stores
+ * at most max (a count > max means too many). */
+static int split_fields(char *s, int csv, char **fields, int max)
 {
-	int n = 0, csv = strchr(s, ',') != NULL;
+	int n = 0, more = 0;    /* more: a comma was seen, a field follows */
 	char *p = s;
 	for (;;) {
 		while (is_blank(*p))
 			p++;
-		if (!*p && !(csv && n > 0 && p > s && p[-1] == ','))
+		if (!*p && !more)
 			break;
 		char *start = p;
-		while (*p && *p != ',' && !(csv ? 0 : is_blank(*p)))
+		while (*p && (csv ? *p != ',' : !is_blank(*p)))
 			p++;
 		char *end = p;
 		while (end > start && is_blank(end[-1]))
 			end--;
-		int more = *p == ',';
+		more = csv && *p == ',';
 		if (*p)
 			p++;
 		*end = '\0';
@@ -192,7 +192,7 @@ static int read_lines(bl_record *r, FILE *fp, const bl_record_opts *o, double fs
 	char *buf = NULL, *hdr = NULL;
 	size_t bufsz = 0;
 	long line = 0, cap = 0, hdr_line = 0;
-	int rc = -1, maxf = 4096;
+	int rc = -1, maxf = 4096, csv = 0;
 	char **f = malloc((size_t)(maxf + 1) * sizeof *f);
 	if (!f)
 		return bl_fail(e, "%s: out of memory", r->path);
@@ -228,7 +228,9 @@ static int read_lines(bl_record *r, FILE *fp, const bl_record_opts *o, double fs
 				goto out;
 			}
 			r->header_line = hdr_line;
-			int nh = split_fields(hdr, f, maxf);
+			/* the first data line decides: commas make it CSV */
+			csv = strchr(p, ',') != NULL;
+			int nh = split_fields(hdr, strchr(hdr, ',') != NULL, f, maxf);
 			if (nh < 1 || nh > maxf) {
 				bl_fail(e, "%s:%ld: the header names %d columns: expected 1 ... %d", r->path, hdr_line, nh, maxf);
 				goto out;
@@ -236,7 +238,7 @@ static int read_lines(bl_record *r, FILE *fp, const bl_record_opts *o, double fs
 			if (set_header(r, f, nh, e) || find_time(r, o, e))
 				goto out;
 		}
-		int nf = split_fields(p, f, maxf);
+		int nf = split_fields(p, csv, f, maxf);
 		if (add_sample(r, line, f, nf, &cap, e) || check_time(r, e))
 			goto out;
 		r->n++;

@@ -1,7 +1,8 @@
 /* bl_record.h: measured records read from plain-text files.
  *
- * A record file holds one sample per line: numbers separated by blanks or
- * commas (CSV). Lines starting with '#' before the first data line are
+ * A record file holds one sample per line: numbers separated by blanks, or
+ * by commas (CSV) if the first data line has a comma (then a decimal comma
+ * elsewhere is an error, not a column). Lines starting with '#' before the first data line are
  * comments, except the last of them, which is the header: its words (split
  * at blanks and commas) name the columns, each optionally with a unit as
  * name/unit ("# t/s v2/m"). Blank lines and '#' lines after the data starts

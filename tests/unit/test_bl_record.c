@@ -104,6 +104,8 @@ static void test_bad(void)
 	bad("nodata.dat", "# t x\n\n", "2: no data lines", NULL);
 	snprintf(buf, sizeof buf, "%s0 1\n1 1\n2 1\n", h);
 	bad("few.dat", buf, "4: 3 samples: too few, at least 8 needed", NULL);
+	bad("trailing.csv", "# t,v2\n0,1\n1, \n", "3: column 2 (v2) is empty", NULL);
+	bad("decimal-comma.dat", "# t v2\n0 1\n1 0,5\n", "3: column 2 (v2): '0,5' is not a number", NULL);
 	bad("dup.dat", "# t x x\n0 1 2\n", "1: column name 'x' appears twice", NULL);
 	bl_record_opts o;
 	bl_record_opts_default(&o);
