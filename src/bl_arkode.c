@@ -55,13 +55,13 @@ static int ark_create(bli_run *r, double t0, const double *y0, bl_err *e)
 	r->y = N_VNew_Serial(n2 + 3, r->ctx);
 	r->ytmp = N_VNew_Serial(n2 + 3, r->ctx);
 	if (!r->y || !r->ytmp)
-		return bli_fail(e, "out of memory (ARKODE vectors)");
+		return bl_fail(e, "out of memory (ARKODE vectors)");
 	double *y = N_VGetArrayPointer(r->y);
 	memcpy(y, y0, (size_t)n2 * sizeof(double));
 	y[n2] = y[n2 + 1] = y[n2 + 2] = 0.0;
 	r->mem = ERKStepCreate(ark_rhs, t0, r->y, r->ctx);
 	if (!r->mem)
-		return bli_fail(e, "ERKStepCreate failed");
+		return bl_fail(e, "ERKStepCreate failed");
 	ARK_TRY(ERKStepSetUserData(r->mem, r), "ERKStepSetUserData");
 	ARK_TRY(ERKStepSetErrHandlerFn(r->mem, bli_err_handler, r), "ERKStepSetErrHandlerFn");
 	if (ark_setup(r, e))

@@ -73,12 +73,12 @@ static int cv_create(bli_run *r, double t0, const double *y0, bl_err *e)
 	r->ytmp = N_VNew_Serial(n2, r->ctx);
 	r->yq = N_VNew_Serial(3, r->ctx);
 	if (!r->y || !r->ytmp || !r->yq)
-		return bli_fail(e, "out of memory (CVODES vectors)");
+		return bl_fail(e, "out of memory (CVODES vectors)");
 	memcpy(N_VGetArrayPointer(r->y), y0, (size_t)n2 * sizeof(double));
 	N_VConst(0.0, r->yq);
 	r->mem = CVodeCreate(CV_BDF, r->ctx);
 	if (!r->mem)
-		return bli_fail(e, "CVodeCreate failed");
+		return bl_fail(e, "CVodeCreate failed");
 	CV_TRY(CVodeInit(r->mem, cv_rhs, t0, r->y), "CVodeInit");
 	CV_TRY(CVodeSetUserData(r->mem, r), "CVodeSetUserData");
 	CV_TRY(CVodeSetErrHandlerFn(r->mem, bli_err_handler, r), "CVodeSetErrHandlerFn");

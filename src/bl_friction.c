@@ -11,18 +11,6 @@
 #include <stdio.h>
 #include <string.h>
 
-/* Local error formatter (does not depend on bl_err.c being linked first). */
-static int law_fail(bl_err *e, const char *fmt, ...)
-{
-	if (e) {
-		va_list ap;
-		va_start(ap, fmt);
-		vsnprintf(e->msg, sizeof e->msg, fmt, ap);
-		va_end(ap);
-	}
-	return -1;
-}
-
 static void law_clear(bl_law *law, const char *name)
 {
 	memset(law, 0, sizeof *law);
@@ -53,15 +41,15 @@ static double mu_paper(const bl_law *law, double c, double *dmu)
 int bl_law_paper(bl_law *law, double fs, double fd, double d, double cr, bl_err *e)
 {
 	if (!(isfinite(fs) && isfinite(fd) && isfinite(d) && isfinite(cr)))
-		return law_fail(e, "friction law (31): parameters must be finite numbers");
+		return bl_fail(e, "friction law (31): parameters must be finite numbers");
 	if (!(cr > 0))
-		return law_fail(e, "friction law (31): critical slip velocity c_r = %g must be > 0 m/s", cr);
+		return bl_fail(e, "friction law (31): critical slip velocity c_r = %g must be > 0 m/s", cr);
 	if (!(fd >= 0))
-		return law_fail(e, "friction law (31): dynamic coefficient f_d = %g must be >= 0", fd);
+		return bl_fail(e, "friction law (31): dynamic coefficient f_d = %g must be >= 0", fd);
 	if (!(fs >= fd))
-		return law_fail(e, "friction law (31): static coefficient f_s = %g must be >= f_d = %g", fs, fd);
+		return bl_fail(e, "friction law (31): static coefficient f_s = %g must be >= f_d = %g", fs, fd);
 	if (!(d >= 0))
-		return law_fail(e, "friction law (31): coefficient of decrease d = %g must be >= 0 s/m", d);
+		return bl_fail(e, "friction law (31): coefficient of decrease d = %g must be >= 0 s/m", d);
 	law_clear(law, "paper");
 	law->p[0] = fs; law->p[1] = fd; law->p[2] = d; law->p[3] = cr;
 	law->mu = mu_paper;
@@ -84,11 +72,11 @@ static double mu_tanh(const bl_law *law, double c, double *dmu)
 int bl_law_tanh(bl_law *law, double f, double ceps, bl_err *e)
 {
 	if (!(isfinite(f) && isfinite(ceps)))
-		return law_fail(e, "tanh friction law: parameters must be finite numbers");
+		return bl_fail(e, "tanh friction law: parameters must be finite numbers");
 	if (!(f >= 0))
-		return law_fail(e, "tanh friction law: coefficient f = %g must be >= 0", f);
+		return bl_fail(e, "tanh friction law: coefficient f = %g must be >= 0", f);
 	if (!(ceps > 0))
-		return law_fail(e, "tanh friction law: slip scale c_eps = %g must be > 0 m/s", ceps);
+		return bl_fail(e, "tanh friction law: slip scale c_eps = %g must be > 0 m/s", ceps);
 	law_clear(law, "tanh");
 	law->p[0] = f; law->p[1] = ceps;
 	law->mu = mu_tanh;
@@ -112,11 +100,11 @@ static double mu_coulomb(const bl_law *law, double c, double *dmu)
 int bl_law_coulomb(bl_law *law, double f, double eps, bl_err *e)
 {
 	if (!(isfinite(f) && isfinite(eps)))
-		return law_fail(e, "Coulomb friction law: parameters must be finite numbers");
+		return bl_fail(e, "Coulomb friction law: parameters must be finite numbers");
 	if (!(f >= 0))
-		return law_fail(e, "Coulomb friction law: coefficient f = %g must be >= 0", f);
+		return bl_fail(e, "Coulomb friction law: coefficient f = %g must be >= 0", f);
 	if (!(eps > 0))
-		return law_fail(e, "Coulomb friction law: regularization eps = %g must be > 0 m/s", eps);
+		return bl_fail(e, "Coulomb friction law: regularization eps = %g must be > 0 m/s", eps);
 	law_clear(law, "coulomb");
 	law->p[0] = f; law->p[1] = eps;
 	law->mu = mu_coulomb;

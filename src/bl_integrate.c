@@ -37,7 +37,7 @@ const char *bl_method_name(bl_method m)
 int bli_sun_fail(bl_err *e, const char *what, int flag, const char *(*name)(long))
 {
 	char *s = name ? (char *)name(flag) : NULL;
-	bli_fail(e, "%s failed: %s (flag %d)", what, s ? s : "?", flag);
+	bl_fail(e, "%s failed: %s (flag %d)", what, s ? s : "?", flag);
 	free(s);    /* the SUNDIALS flag names are malloc'ed */
 	return -1;
 }
@@ -188,7 +188,7 @@ static int deliver_upto(drv *d, double t, bl_err *e)
 	while ((to = out_time(&d->it)) <= t + tiny_at(t)) {
 		if (to > t) to = t;
 		if (d->st->dky(&d->r, to, d->yo, quad) < 0)
-			return bli_fail(e, "interpolation at output time %.9g failed", to);
+			return bl_fail(e, "interpolation at output time %.9g failed", to);
 		if (deliver(d, to, d->yo, quad))
 			return 1;
 	}
@@ -206,7 +206,7 @@ static int setup_roots(bli_run *r, bl_err *e)
 	r->rc = malloc((size_t)nr * sizeof(int));
 	r->rv = malloc((size_t)nr * sizeof(double));
 	if (!r->rc || !r->rv)
-		return bli_fail(e, "out of memory (events)");
+		return bl_fail(e, "out of memory (events)");
 	for (int k = 0; k < ode->nc; k++)
 		for (int j = 0; j < ode->c[k].law->nkinks; j++) {
 			r->rc[r->nroots] = k;
@@ -219,25 +219,25 @@ static int setup_roots(bli_run *r, bl_err *e)
 static int check_opts(const bl_run_opts *o, bl_err *e)
 {
 	if (!(o->rtol > 0 && o->rtol < 1))
-		return bli_fail(e, "rtol = %g must be in (0, 1)", o->rtol);
+		return bl_fail(e, "rtol = %g must be in (0, 1)", o->rtol);
 	if (!(o->atol > 0))
-		return bli_fail(e, "atol = %g must be > 0", o->atol);
+		return bl_fail(e, "atol = %g must be > 0", o->atol);
 	if (o->atol_v < 0)
-		return bli_fail(e, "atol_v = %g must be >= 0", o->atol_v);
+		return bl_fail(e, "atol_v = %g must be >= 0", o->atol_v);
 	if (!(isfinite(o->t0) && isfinite(o->t1) && o->t1 > o->t0))
-		return bli_fail(e, "time span [%g, %g]: need finite t0 < t1", o->t0, o->t1);
+		return bl_fail(e, "time span [%g, %g]: need finite t0 < t1", o->t0, o->t1);
 	if (o->method != BL_METHOD_BDF && o->method != BL_METHOD_BS23)
-		return bli_fail(e, "unknown method %d", (int)o->method);
+		return bl_fail(e, "unknown method %d", (int)o->method);
 	if (o->max_order < 0 || o->max_order > 5)
-		return bli_fail(e, "max_order = %d must be 0 (default) or 1..5", o->max_order);
+		return bl_fail(e, "max_order = %d must be 0 (default) or 1..5", o->max_order);
 	if (o->dt_out < 0)
-		return bli_fail(e, "output interval %g must be >= 0", o->dt_out);
+		return bl_fail(e, "output interval %g must be >= 0", o->dt_out);
 	if (o->tout)
 		for (int k = 0; k < o->ntout; k++) {
 			if (o->tout[k] < o->t0 || o->tout[k] > o->t1)
-				return bli_fail(e, "output time %g outside [%g, %g]", o->tout[k], o->t0, o->t1);
+				return bl_fail(e, "output time %g outside [%g, %g]", o->tout[k], o->t0, o->t1);
 			if (k > 0 && o->tout[k] < o->tout[k - 1])
-				return bli_fail(e, "output times must ascend (%g after %g)", o->tout[k], o->tout[k - 1]);
+				return bl_fail(e, "output times must ascend (%g after %g)", o->tout[k], o->tout[k - 1]);
 		}
 	return 0;
 }
@@ -258,17 +258,17 @@ static void fail_text(drv *d, bl_err *e, double t)
 	if (ode->bad_idx >= 0) {
 		k = ode->bad_idx;
 		d->res->bad_dof = k;
-		bli_fail(e, "not finite at t = %.9g s: the %s of dof %lld or its rate (%s)", ode->bad_t,
+		bl_fail(e, "not finite at t = %.9g s: the %s of dof %lld or its rate (%s)", ode->bad_t,
 			 k < n ? "displacement" : "velocity", (long long)(k % n), why);
 		return;
 	}
 	k = d->st->worst(&d->r);
 	d->res->bad_dof = -1;
 	if (k >= 0)
-		bli_fail(e, "solver failure at t = %.9g s: %s; largest local error in the %s of dof %lld",
+		bl_fail(e, "solver failure at t = %.9g s: %s; largest local error in the %s of dof %lld",
 			 t, why, k < n ? "displacement" : "velocity", (long long)(k % n));
 	else
-		bli_fail(e, "solver failure at t = %.9g s: %s", t, why);
+		bl_fail(e, "solver failure at t = %.9g s: %s", t, why);
 }
 
 /* integrate piece by piece; returns 0, 1 (stopped) or -1 (failure) */
@@ -315,7 +315,7 @@ static int run_pieces(drv *d, const double *y0, bl_err *e)
 			bl_stats now;
 			fill_stats(d, &now);
 			if (now.steps > max_steps) {
-				bli_fail(e, "more than %ld steps", max_steps);
+				bl_fail(e, "more than %ld steps", max_steps);
 				fail_text(d, e, t);
 				return -1;
 			}
@@ -336,7 +336,7 @@ static int run_pieces(drv *d, const double *y0, bl_err *e)
 		}
 		/* state at the end of the piece, for the restart */
 		if (d->st->dky(&d->r, tb, y, quad) < 0) {
-			bli_fail(e, "interpolation at %.9g failed", tb);
+			bl_fail(e, "interpolation at %.9g failed", tb);
 			fail_text(d, e, tb);
 			return -1;
 		}
@@ -379,14 +379,14 @@ int bl_integrate(const bl_system *s, const bl_run_opts *o, bl_output_fn out, voi
 	d.slip = malloc((size_t)(d.r.ode->nc + 1) * sizeof(double));
 	d.ftan = malloc((size_t)(d.r.ode->nc + 1) * sizeof(double));
 	if (!y0 || !d.yo || !d.slip || !d.ftan) {
-		bli_fail(e, "out of memory");
+		bl_fail(e, "out of memory");
 		goto done;
 	}
 	if (o->q0) memcpy(y0, o->q0, (size_t)n * sizeof(double));
 	if (o->qd0) memcpy(y0 + n, o->qd0, (size_t)n * sizeof(double));
 	for (int64_t k = 0; k < 2 * n; k++)
 		if (!isfinite(y0[k])) {
-			bli_fail(e, "initial state not finite at %s of dof %lld",
+			bl_fail(e, "initial state not finite at %s of dof %lld",
 				 k < n ? "displacement" : "velocity", (long long)(k % n));
 			goto done;
 		}
@@ -394,7 +394,7 @@ int bl_integrate(const bl_system *s, const bl_run_opts *o, bl_output_fn out, voi
 	if (o->events && setup_roots(&d.r, e))
 		goto done;
 	if (SUNContext_Create(NULL, &d.r.ctx) != 0) {
-		bli_fail(e, "SUNContext_Create failed");
+		bl_fail(e, "SUNContext_Create failed");
 		goto done;
 	}
 	rc = run_pieces(&d, y0, e);

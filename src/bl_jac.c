@@ -67,7 +67,7 @@ int bli_newton_pattern(bl_ode *ode, bl_err *e)
 	int64_t n = ode->n;
 	int64_t cap = nnz_of(s->M) + nnz_of(s->B) + nnz_of(s->G) + nnz_of(s->K) + 9 * ode->nc + n;
 	ent *v = malloc((size_t)cap * sizeof *v);
-	if (!v) return bli_fail(e, "out of memory (Newton pattern)");
+	if (!v) return bl_fail(e, "out of memory (Newton pattern)");
 	int64_t k = 0;
 	push_matrix(s->M, v, &k);
 	push_matrix(s->B, v, &k);
@@ -92,7 +92,7 @@ int bli_newton_pattern(bl_ode *ode, bl_err *e)
 	ode->mapF = malloc((size_t)(9 * ode->nc + 1) * sizeof(int64_t));
 	if (!ode->Ap || !ode->Ai || !ode->Ax || !ode->mapF) {
 		free(v);
-		return bli_fail(e, "out of memory (Newton pattern)");
+		return bl_fail(e, "out of memory (Newton pattern)");
 	}
 	for (int64_t p = 0; p < nz; p++) {
 		ode->Ai[p] = v[p].i;
@@ -106,7 +106,7 @@ int bli_newton_pattern(bl_ode *ode, bl_err *e)
 	ode->mapG = map_matrix(ode, s->G);
 	ode->mapK = map_matrix(ode, s->K);
 	if (!ode->mapM || !ode->mapB || !ode->mapG || !ode->mapK)
-		return bli_fail(e, "out of memory (Newton pattern)");
+		return bl_fail(e, "out of memory (Newton pattern)");
 	for (int c = 0; c < ode->nc; c++)
 		for (int a = 0; a < 3; a++)
 			for (int b = 0; b < 3; b++)
@@ -114,7 +114,7 @@ int bli_newton_pattern(bl_ode *ode, bl_err *e)
 					? find_pos(ode, ode->c[c].dof[a], ode->c[c].dof[b]) : -1;
 	ode->Asym = klu_l_analyze(n, ode->Ap, ode->Ai, &ode->kc);
 	if (!ode->Asym)
-		return bli_fail(e, "KLU: analysis of the Newton matrix failed (status %ld)", (long)ode->kc.status);
+		return bl_fail(e, "KLU: analysis of the Newton matrix failed (status %ld)", (long)ode->kc.status);
 	return 0;
 }
 
@@ -177,7 +177,7 @@ int bli_newton_factor(bl_ode *ode, double gamma, bl_err *e)
 	if (!ok) {
 		ode->Anum = klu_l_factor(ode->Ap, ode->Ai, ode->Ax, ode->Asym, &ode->kc);
 		if (!ode->Anum || ode->kc.status != KLU_OK)
-			return bli_fail(e, "KLU: Newton matrix singular (gamma = %g, status %ld)",
+			return bl_fail(e, "KLU: Newton matrix singular (gamma = %g, status %ld)",
 					gamma, (long)ode->kc.status);
 	}
 	return 0;

@@ -61,7 +61,7 @@ int bli_custom_ls(bli_run *r, bl_err *e)
 	r->A = SUNMatNewEmpty(r->ctx);
 	r->LS = SUNLinSolNewEmpty(r->ctx);
 	if (!r->A || !r->LS)
-		return bli_fail(e, "out of memory (linear solver)");
+		return bl_fail(e, "out of memory (linear solver)");
 	r->A->content = r->ode;
 	r->A->ops->getid = mat_id;
 	r->A->ops->destroy = mat_destroy;

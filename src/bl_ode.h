@@ -69,7 +69,6 @@ static inline double bli_slip(const bli_contact *c, const double *u)
 	return v;
 }
 
-int bli_fail(bl_err *e, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
 /* sum of f(t) over the forces into r (adds) */
 void bli_force_add(bl_ode *ode, double t, double *r);
 /* Newton matrix: friction derivatives at y, numeric assembly + factorization */

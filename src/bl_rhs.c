@@ -12,26 +12,15 @@
 #include <stdlib.h>
 #include <string.h>
 
-int bli_fail(bl_err *e, const char *fmt, ...)
-{
-	if (e) {
-		va_list ap;
-		va_start(ap, fmt);
-		vsnprintf(e->msg, sizeof e->msg, fmt, ap);
-		va_end(ap);
-	}
-	return -1;
-}
-
 static int check_matrix(const bl_csc *A, int64_t n, const char *name, int optional, bl_err *e)
 {
 	if (!A)
-		return optional ? 0 : bli_fail(e, "system: matrix %s is missing", name);
+		return optional ? 0 : bl_fail(e, "system: matrix %s is missing", name);
 	if (A->m != n || A->n != n)
-		return bli_fail(e, "system: matrix %s is %lldx%lld, want %lldx%lld", name,
+		return bl_fail(e, "system: matrix %s is %lldx%lld, want %lldx%lld", name,
 				(long long)A->m, (long long)A->n, (long long)n, (long long)n);
 	if (!A->p || (A->p[n] > 0 && (!A->i || !A->x)))
-		return bli_fail(e, "system: matrix %s has no storage", name);
+		return bl_fail(e, "system: matrix %s has no storage", name);
 	return 0;
 }
 
@@ -44,19 +33,19 @@ static int setup_contacts(bl_ode *ode, bl_err *e)
 	ode->c = calloc((size_t)ode->nc, sizeof *ode->c);
 	ode->dmu = calloc((size_t)ode->nc, sizeof *ode->dmu);
 	if (!ode->c || !ode->dmu)
-		return bli_fail(e, "out of memory (contacts)");
+		return bl_fail(e, "out of memory (contacts)");
 	for (int k = 0; k < ode->nc; k++) {
 		const bl_contact *ct = &s->contacts[k];
 		bli_contact *c = &ode->c[k];
 		int64_t dof[3] = { ct->dof_v, ct->dof_phi, ct->dof_e };
 		double w[3] = { 1.0, ct->arm, -1.0 };
 		if (!ct->law || !ct->law->mu)
-			return bli_fail(e, "contact %d: no friction law", k);
+			return bl_fail(e, "contact %d: no friction law", k);
 		if (!(ct->normal >= 0) || !isfinite(ct->normal))
-			return bli_fail(e, "contact %d: normal force %g must be finite and >= 0", k, ct->normal);
+			return bl_fail(e, "contact %d: normal force %g must be finite and >= 0", k, ct->normal);
 		for (int l = 0; l < 3; l++) {
 			if (dof[l] >= s->n)
-				return bli_fail(e, "contact %d: dof %lld out of range (n = %lld)", k,
+				return bl_fail(e, "contact %d: dof %lld out of range (n = %lld)", k,
 						(long long)dof[l], (long long)s->n);
 			if (dof[l] < 0)
 				continue;
@@ -76,10 +65,10 @@ static int factor_mass(bl_ode *ode, bl_err *e)
 	klu_l_defaults(&ode->kc);
 	ode->Msym = klu_l_analyze(ode->n, M->p, M->i, &ode->kc);
 	if (!ode->Msym)
-		return bli_fail(e, "KLU: analysis of the mass matrix failed (status %ld)", (long)ode->kc.status);
+		return bl_fail(e, "KLU: analysis of the mass matrix failed (status %ld)", (long)ode->kc.status);
 	ode->Mnum = klu_l_factor(M->p, M->i, M->x, ode->Msym, &ode->kc);
 	if (!ode->Mnum || ode->kc.status != KLU_OK)
-		return bli_fail(e, "KLU: the mass matrix is singular (status %ld): every dof needs mass",
+		return bl_fail(e, "KLU: the mass matrix is singular (status %ld): every dof needs mass",
 				(long)ode->kc.status);
 	return 0;
 }
@@ -87,7 +76,7 @@ static int factor_mass(bl_ode *ode, bl_err *e)
 bl_ode *bl_ode_new(const bl_system *s, bl_err *e)
 {
 	if (!s || s->n <= 0) {
-		bli_fail(e, "system: empty (no dofs)");
+		bl_fail(e, "system: empty (no dofs)");
 		return NULL;
 	}
 	int64_t n = s->n;
@@ -96,13 +85,13 @@ bl_ode *bl_ode_new(const bl_system *s, bl_err *e)
 		return NULL;
 	for (int k = 0; k < s->nforces; k++)
 		if (s->forces[k].dof < 0 || s->forces[k].dof >= n) {
-			bli_fail(e, "force %d: dof %lld out of range (n = %lld)", k,
+			bl_fail(e, "force %d: dof %lld out of range (n = %lld)", k,
 				 (long long)s->forces[k].dof, (long long)n);
 			return NULL;
 		}
 	bl_ode *ode = calloc(1, sizeof *ode);
 	if (!ode) {
-		bli_fail(e, "out of memory");
+		bl_fail(e, "out of memory");
 		return NULL;
 	}
 	ode->s = s;
@@ -111,7 +100,7 @@ bl_ode *bl_ode_new(const bl_system *s, bl_err *e)
 	ode->r = malloc((size_t)(2 * n) * sizeof(double));
 	ode->wk = malloc((size_t)(2 * n) * sizeof(double));
 	if (!ode->r || !ode->wk) {
-		bli_fail(e, "out of memory");
+		bl_fail(e, "out of memory");
 		bl_ode_free(ode);
 		return NULL;
 	}
