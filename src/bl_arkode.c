@@ -123,14 +123,8 @@ static int64_t ark_worst(bli_run *r)
 	N_Vector ele = N_VClone(r->y), ew = N_VClone(r->y);
 	int64_t k = -1;
 	if (ele && ew && ERKStepGetEstLocalErrors(r->mem, ele) == ARK_SUCCESS &&
-	    ERKStepGetErrWeights(r->mem, ew) == ARK_SUCCESS) {
-		double *a = N_VGetArrayPointer(ele), *w = N_VGetArrayPointer(ew), best = -1;
-		for (int64_t i = 0; i < 2 * r->n; i++) {
-			double v = a[i] * w[i];
-			if (v < 0) v = -v;
-			if (v > best) { best = v; k = i; }
-		}
-	}
+	    ERKStepGetErrWeights(r->mem, ew) == ARK_SUCCESS)
+		k = bli_worst_component(ele, ew, 2 * r->n);
 	if (ele) N_VDestroy(ele);
 	if (ew) N_VDestroy(ew);
 	return k;

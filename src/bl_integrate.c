@@ -50,6 +50,23 @@ void bli_err_handler(int code, const char *module, const char *func, char *msg, 
 		snprintf(r->sunmsg, sizeof r->sunmsg, "%s: %s", module ? module : "", msg ? msg : "");
 }
 
+int64_t bli_worst_component(N_Vector a, N_Vector w, int64_t len)
+{
+	if (!a || !w)
+		return -1;
+	const double *x = N_VGetArrayPointer(a), *y = N_VGetArrayPointer(w);
+	double best = -1;
+	int64_t k = -1;
+	for (int64_t i = 0; i < len; i++) {
+		double v = fabs(x[i] * y[i]);
+		if (v > best) {
+			best = v;
+			k = i;
+		}
+	}
+	return k;
+}
+
 void bli_roots(const bli_run *r, const double *u, double *g)
 {
 	for (int k = 0; k < r->nroots; k++)

@@ -58,6 +58,9 @@ void bli_err_handler(int code, const char *module, const char *func, char *msg, 
 
 /* root functions g_k = c_{rc[k]} - rv[k] from the velocities u */
 void bli_roots(const bli_run *r, const double *u, double *g);
+/* Index of the largest |a_i w_i| (the local error estimate times the error
+ * weights: the component that limits the step), or -1 if a or w is NULL. */
+int64_t bli_worst_component(N_Vector a, N_Vector w, int64_t len);
 /* smallest step: below it the run fails instead of crawling */
 static inline double bli_hmin(const bl_run_opts *o)
 {
