@@ -101,6 +101,11 @@ void lfi_foreach_command(lfi_interp *in, void (*fn)(const lfi_cmddef *def, void 
  * The text may contain any bytes; a NUL byte is an error, not an end. */
 lfi_status lfi_eval(lfi_interp *in, const char *text, size_t len, const char *file, int line);
 
+/* 1 if the last top-level lfi_eval ended with a `return` at its top level
+ * (the script asked to stop); a host that feeds a script command by
+ * command, as bladesh does with its standard input, stops there. */
+int lfi_returned(lfi_interp *in);
+
 /* Reads and evaluates a file (the `source` command). */
 lfi_status lfi_source(lfi_interp *in, const char *path);
 

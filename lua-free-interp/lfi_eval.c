@@ -301,8 +301,11 @@ static lfi_status lfi_eval_level(lfi_interp *in, lfi_level *L, const char *text,
 /* A procedure body or a top-level script ends return, break, continue. */
 static lfi_status lfi_level_end(lfi_interp *in, lfi_level *L, lfi_status st)
 {
-	if (st == LFI_RETURN)
+	if (st == LFI_RETURN) {
+		if (!L->up)
+			in->returned = 1;
 		return LFI_OK;
+	}
 	if (st == LFI_BREAK || st == LFI_CONTINUE) {
 		lfi_error(in, "invoked \"%s\" outside of a loop", st == LFI_BREAK ? "break" : "continue");
 		lfi_error_locate(in, L);
@@ -374,8 +377,10 @@ static lfi_status lfi_check_text(lfi_interp *in, lfi_src *src)
 lfi_status lfi_eval(lfi_interp *in, const char *text, size_t len, const char *file, int line)
 {
 	int top = in->depth == 0;
-	if (top)
+	if (top) {
 		lfi_error_reset(in);
+		in->returned = 0;
+	}
 	if (len > LFI_MAX_LEN) {
 		lfi_error(in, "script too long (limit %zu MiB)", LFI_MAX_LEN >> 20);
 		return LFI_ERROR;
@@ -393,6 +398,11 @@ lfi_status lfi_eval(lfi_interp *in, const char *text, size_t len, const char *fi
 	if (top && st == LFI_ERROR && in->interrupt && !strcmp(lfi_error_message(in), "interrupted"))
 		in->interrupt = 0; /* delivered */
 	return st;
+}
+
+int lfi_returned(lfi_interp *in)
+{
+	return in->returned;
 }
 
 lfi_status lfi_source(lfi_interp *in, const char *path)

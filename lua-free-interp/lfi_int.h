@@ -207,6 +207,7 @@ struct lfi_interp {
 	int err_argi;
 	size_t err_off;
 	volatile sig_atomic_t interrupt;
+	int returned;        /* the last top-level lfi_eval ended by return */
 	int precision;
 	void (*write)(void *ctx, int is_err, const char *s, size_t n);
 	void *write_ctx;

@@ -82,6 +82,8 @@ int sh_run_stream(lfi_interp *in, FILE *f, const char *name)
 			continue;
 		rc = finish(in, lfi_eval(in, cmd.data, cmd.len, name, first));
 		sh_buf_clear(&cmd);
+		if (lfi_returned(in))
+			break;   /* a top-level return ends the input, as in a script */
 	}
 	if (rc == SH_EXIT_OK && ferror(f)) {
 		sh_warn("cannot read %s: %s", name, strerror(errno));

@@ -176,3 +176,12 @@ EOS
 		fail cli-gnuplot-pipe "gnuplot: $(oneline <"$tmp/plot.err")"
 	fi
 fi
+
+# A top-level return in commands from a pipe ends the input, as in a
+# script; a return inside a procedure does not.
+printf 'puts a\nproc f {} {return 1}\nputs [f]\nreturn\nputs b\n' >"$tmp/in"
+if run cli-stdin-return 0 && same "$tmp/out" 'a\n1\n'; then
+	pass cli-stdin-return
+else
+	fail cli-stdin-return "stdout '$(oneline <"$tmp/out")'"
+fi
