@@ -22,6 +22,7 @@ typedef struct blr_blade {
 	int *iint;      /* local indices of the interior dofs (ni) */
 	int64_t rfirst; /* reduced index of the first modal coordinate */
 	double *R;      /* ni x (k + NBND), column-major: q_int = R z */
+	double *P;      /* k x ni, column-major: Phi^T M_ii (eta from q_int) */
 	double *freq;   /* ni fixed-interface frequencies, Hz */
 } blr_blade;
 
@@ -40,6 +41,7 @@ void bl_reduction_free(bl_reduction *r)
 	for (int k = 0; r->b && k < r->nblades; k++) {
 		free(r->b[k].iint);
 		free(r->b[k].R);
+		free(r->b[k].P);
 		free(r->b[k].freq);
 	}
 	free(r->b);
@@ -220,6 +222,14 @@ static int blade_basis(blr_blade *bl, const double *Mb, const double *Kb, double
 		for (int c = 0; c < k; c++)
 			memcpy(bl->R + (size_t)c * ni, V + (size_t)c * ni, (size_t)ni * sizeof *V);
 		memcpy(bl->R + (size_t)k * ni, Psi, (size_t)ni * NBND * sizeof *Psi);
+		gather(nd, Mb, bl->iint, ni, bl->iint, ni, Mii);
+		for (int c = 0; c < ni; c++)     /* P = Phi^T M_ii */
+			for (int r = 0; r < k; r++) {
+				double a = 0.0;
+				for (int l = 0; l < ni; l++)
+					a += V[l + (size_t)r * ni] * Mii[l + (size_t)c * ni];
+				bl->P[r + (size_t)c * k] = a;
+			}
 		memset(T, 0, (size_t)nd * (size_t)m * sizeof *T);
 		for (int c = 0; c < m; c++)
 			for (int r = 0; r < ni; r++)
@@ -319,7 +329,8 @@ static int blade_setup(const bl_system *s, int b, int nmodes, blr_blade *bl)
 	bl->iint = malloc((size_t)(bl->ni > 0 ? bl->ni : 1) * sizeof *bl->iint);
 	bl->R = malloc((size_t)(bl->ni > 0 ? bl->ni : 1) * (size_t)(bl->k + NBND) * sizeof *bl->R);
 	bl->freq = malloc((size_t)(bl->ni > 0 ? bl->ni : 1) * sizeof *bl->freq);
-	if (!bl->iint || !bl->R || !bl->freq)
+	bl->P = malloc((size_t)(bl->ni > 0 ? bl->ni : 1) * (size_t)(bl->k > 0 ? bl->k : 1) * sizeof *bl->P);
+	if (!bl->iint || !bl->R || !bl->freq || !bl->P)
 		return -1;
 	for (int q = 0; q < bl->ni; q++)
 		bl->iint[q] = q;
@@ -534,5 +545,28 @@ void bl_reduce_expand(const bl_reduction *r, const double *qr, double *qf)
 		const blr_blade *bl = &r->b[b];
 		for (int q = 0; q < bl->ni; q++)
 			qf[bl->first + bl->iint[q]] = interior_value(bl, q, qr);
+	}
+}
+
+/* z = [eta; q_bnd]: q_bnd copied, eta = Phi^T M_ii (q_int - Psi q_bnd), the
+ * M_ii-orthogonal projection (Phi^T M_ii Phi = I), exact when q_int - Psi
+ * q_bnd lies in the span of the kept modes. */
+void bl_reduce_restrict(const bl_reduction *r, const double *qf, double *qr)
+{
+	for (int64_t d = 0; d < r->nfull; d++)
+		if (r->map[d] >= 0)
+			qr[r->map[d]] = qf[d];
+	for (int b = 0; b < r->nblades; b++) {
+		const blr_blade *bl = &r->b[b];
+		const double *qb = qr + bl->rfirst + bl->k;
+		for (int q = 0; q < bl->k; q++)
+			qr[bl->rfirst + q] = 0.0;
+		for (int i = 0; i < bl->ni; i++) {
+			double x = qf[bl->first + bl->iint[i]];  /* q_int - Psi q_bnd, row i */
+			for (int c = 0; c < NBND; c++)
+				x -= bl->R[i + (size_t)(bl->k + c) * bl->ni] * qb[c];
+			for (int q = 0; q < bl->k; q++)
+				qr[bl->rfirst + q] += bl->P[q + (size_t)i * bl->k] * x;
+		}
 	}
 }

@@ -64,4 +64,10 @@ void bl_reduce_expand(const bl_reduction *r, const double *qr, double *qfull);
 /* One entry of T qr: full dof full_dof (0 .. nfull - 1), O(nmodes + 3). */
 double bl_reduce_dof(const bl_reduction *r, const double *qr, int64_t full_dof);
 
+/* The reduced coordinates of a full state (initial conditions): shroud and
+ * v_e copied, eta = Phi^T M_ii (q_int - Psi q_bnd). Exact (bl_reduce_expand
+ * gives qfull back) when qfull lies in the range of T, e.g. with all modes
+ * kept; otherwise the M_ii-orthogonal projection of the interior part. */
+void bl_reduce_restrict(const bl_reduction *r, const double *qfull, double *qr);
+
 #endif

@@ -89,6 +89,18 @@ static void test_exact(const bl_system *s, const char *tag)
 	bl_reduction *r = reduce(s, 1000);
 	if (!r) return;
 	const bl_system *rs = bl_reduction_system(r);
+	{	/* with all modes T is invertible: restrict then expand is the identity */
+		double *q = malloc((size_t)s->n * sizeof *q), *z = malloc((size_t)s->n * sizeof *z);
+		double *q2 = malloc((size_t)s->n * sizeof *q2), d = 0;
+		srand(3);
+		for (int64_t i = 0; i < s->n; i++) q[i] = rand() / (double)RAND_MAX - 0.5;
+		bl_reduce_restrict(r, q, z);
+		bl_reduce_expand(r, z, q2);
+		for (int64_t i = 0; i < s->n; i++) d = fmax(d, fabs(q2[i] - q[i]));
+		snprintf(nm, sizeof nm, "%s, all modes: expand(restrict(q)) = q", tag);
+		tlib_check(d < 1e-9, nm, "max diff %.3g", d);
+		free(q); free(z); free(q2);
+	}
 	snprintf(nm, sizeof nm, "%s, all modes: as many dofs as the full system", tag);
 	tlib_check(rs->n == s->n, nm, "%lld vs %lld", (long long)rs->n, (long long)s->n);
 	int n;
@@ -186,6 +198,12 @@ static void test_structure(const bl_system *s)
 	for (int64_t d = 0; d < nf2; d++) dmax = fmax(dmax, fabs(bl_reduce_dof(r, z, d) - q[d]));
 	CHECK(dmax == 0, "K = 6: bl_reduce_dof equals bl_reduce_expand on every dof");
 	CHECK(isnan(bl_reduce_dof(r, z, nf2)), "bl_reduce_dof out of range is NaN");
+	double *z2 = malloc((size_t)n * sizeof *z2);
+	bl_reduce_restrict(r, q, z2);
+	double rmax = 0;
+	for (int64_t i = 0; i < n; i++) rmax = fmax(rmax, fabs(z2[i] - z[i]));
+	tlib_check(rmax < 1e-9, "K = 6: bl_reduce_restrict inverts bl_reduce_expand", "max diff %.3g", rmax);
+	free(z2);
 	free(z); free(q);
 	bl_reduction_free(r);
 }
