@@ -1,11 +1,17 @@
 /* bl_assemble.c: the equations of motion of a row or ring of blades with
  * friction elements (MODEL.md 4-6, paper (28-33)):
  *   M q'' + (B + G) q' + K q = f(t) + f_fric(q').
- * Dof ordering (bl_system.h): blade 1, v_e 1, blade 2, v_e 2, ... */
+ * Dof ordering (bl_system.h): blade 1, v_e 1, blade 2, v_e 2, ..., then the
+ * sliders of the contact-stiffness extension (bl_extension.h).
+ * Extensions: a detuning mass dm adds to the shroud mass (M and the
+ * centrifugal force); contact stiffness kt puts a slider dof between each
+ * contact point and its element; quadratic drag c_q is a ground contact on
+ * the shroud v; the sensor offset is bookkeeping for the signal vsB. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 #include "bl_fem.h"
+#include "bl_friction.h"
 
 /* Positions of the blades and the friction elements' v_e. */
 static int64_t layout(const bl_model *m, bl_system *s)
@@ -19,11 +25,34 @@ static int64_t layout(const bl_model *m, bl_system *s)
 		bd->shroud_v = d + 3 * (int64_t)(b->nel - 1);
 		bd->shroud_psi = bd->shroud_v + 1;
 		bd->shroud_phi = bd->shroud_v + 2;
+		bd->sensor_offset = b->sensor_offset;
 		d += bl_blade_ndof(b);
 		if (j < m->nfric)
 			s->element_dof[j] = d++;
 	}
+	for (int k = 0; k < m->nfric; k++)
+		if (m->fric[k].kt > 0)
+			d += 2;   /* sliders p_A, p_B */
 	return d;
+}
+
+/* First slider dof: after every blade and element dof. */
+static int64_t slider_base(const bl_model *m, const bl_system *s)
+{
+	int64_t d = s->n;
+	for (int k = 0; k < m->nfric; k++)
+		if (m->fric[k].kt > 0)
+			d -= 2;
+	return d;
+}
+
+/* Blades with quadratic drag. */
+static int ndrag(const bl_model *m)
+{
+	int n = 0;
+	for (int j = 0; j < m->nblades; j++)
+		n += m->blades[j].cq > 0;
+	return n;
 }
 
 /* alpha, beta of blade j from the damping definition. */
@@ -65,11 +94,61 @@ static int add_element(bl_triplet *M, bl_triplet *K, int64_t ve, int64_t v1, int
 	return r ? -1 : 0;
 }
 
+/* Contact stiffness of one contact X (a Jenkins element): slider p of mass
+ * m_p, spring k_t from the contact point v_s + arm phi_s to p, energy
+ *   1/2 k_t (v_s + arm phi_s - p)^2,  so  K += k_t w w^T,  w = (1, arm, -1)
+ * on (v_s, phi_s, p). The friction law then acts on c = p' - v_e'. */
+static int add_slider(bl_triplet *M, bl_triplet *K, int64_t vs, int64_t phis, int64_t p, double arm,
+		      const bl_friction_def *f)
+{
+	const int64_t d[3] = {vs, phis, p};
+	const double w[3] = {1.0, arm, -1.0};
+	int r = bl_triplet_add(M, p, p, f->mp);
+	for (int a = 0; a < 3; a++)
+		for (int b = 0; b < 3; b++)
+			if (w[a] * w[b] != 0.0)
+				r |= bl_triplet_add(K, d[a], d[b], f->kt * w[a] * w[b]);
+	return r ? -1 : 0;
+}
+
+/* Both sliders of element k, at p and p + 1 (contact A on blade b1 with arm
+ * +r_A, contact B on blade b2 with arm -r_B). */
+static int add_sliders(bl_triplet *M, bl_triplet *K, const bl_system *s, int b1, int b2, int64_t p,
+		       const bl_friction_def *f)
+{
+	if (add_slider(M, K, s->blades[b1].shroud_v, s->blades[b1].shroud_phi, p, f->rA, f))
+		return -1;
+	return add_slider(M, K, s->blades[b2].shroud_v, s->blades[b2].shroud_phi, p + 1, -f->rB, f);
+}
+
+/* Quadratic drag on the shroud v of every blade with c_q > 0: a contact
+ * against the ground, c = v_s', F = c_q |c| c (law bl_law_quadratic, the
+ * coefficient carried as the normal force), after the friction contacts. */
+static void drag_contacts(const bl_model *m, bl_system *s)
+{
+	int c = 2 * m->nfric;
+	for (int j = 0; j < m->nblades; j++) {
+		if (!(m->blades[j].cq > 0))
+			continue;
+		bl_contact *D = &s->contacts[c++];
+		D->dof_v = s->blades[j].shroud_v;
+		D->dof_phi = -1;
+		D->dof_e = -1;
+		D->arm = 0.0;
+		D->normal = m->blades[j].cq;
+		D->law = bl_law_quadratic_shared();
+		D->blade = j;
+		D->element = -1;
+		D->side = 'D';
+	}
+}
+
 /* Contacts A (blade k, arm +r_A) and B (blade k+1, arm -r_B) of element k
  * with the normal forces of (32) under the pull F_C = F_p + m_e r_e omega0^2:
  *   N_A = F_C cos(beta + delta) / sin beta, N_B = F_C cos delta / sin beta. */
 static void contacts(const bl_model *m, bl_system *s, double omega0)
 {
+	int64_t p = slider_base(m, s);
 	for (int k = 0; k < m->nfric; k++) {
 		const bl_friction_def *f = &m->fric[k];
 		int b1 = k, b2 = (k + 1) % m->nblades;
@@ -94,7 +173,15 @@ static void contacts(const bl_model *m, bl_system *s, double omega0)
 		B->blade = b2;
 		B->element = k;
 		B->side = 'B';
+		if (f->kt > 0) {
+			/* the law moves to the sliders: c_X = p_X' - v_e' */
+			A->dof_v = p++;
+			B->dof_v = p++;
+			A->dof_phi = B->dof_phi = -1;
+			A->arm = B->arm = 0.0;
+		}
 	}
+	drag_contacts(m, s);
 }
 
 /* Forces on the shroud v of each blade j (0-based), MODEL.md 6:
@@ -164,13 +251,13 @@ static int alloc_parts(const bl_model *m, bl_system *s)
 {
 	s->nblades = m->nblades;
 	s->nelements = m->nfric;
-	s->ncontacts = 2 * m->nfric;
+	s->ncontacts = 2 * m->nfric + ndrag(m);
 	s->blades = calloc((size_t)m->nblades, sizeof *s->blades);
 	s->alpha = calloc((size_t)m->nblades, sizeof *s->alpha);
 	s->beta = calloc((size_t)m->nblades, sizeof *s->beta);
 	size_t ne = m->nfric ? (size_t)m->nfric : 1;
 	s->element_dof = calloc(ne, sizeof *s->element_dof);
-	s->contacts = calloc(2 * ne, sizeof *s->contacts);
+	s->contacts = calloc((size_t)s->ncontacts + 1, sizeof *s->contacts);
 	s->laws = calloc(ne, sizeof *s->laws);
 	return (s->blades && s->alpha && s->beta && s->element_dof && s->contacts && s->laws) ? 0 : -1;
 }
@@ -201,16 +288,22 @@ static int matrices(const bl_model *m, bl_system *s, double omega0, bl_err *e)
 		}
 		o.alpha = s->alpha[j];
 		o.beta = s->beta[j];
-		if (bl_blade_add(&m->blades[j], omega0, s->blades[j].first, &o, e))
+		bl_blade_def b = m->blades[j];
+		b.shroud.m += b.dm;   /* detuning mass: a point mass at the shroud centre */
+		if (bl_blade_add(&b, omega0, s->blades[j].first, &o, e))
 			goto done;
 	}
+	int64_t p = slider_base(m, s);
 	for (int k = 0; k < m->nfric; k++) {
 		int b2 = (k + 1) % m->nblades;
 		if (add_element(o.M, o.K, s->element_dof[k], s->blades[k].shroud_v,
-				s->blades[b2].shroud_v, &m->fric[k])) {
+				s->blades[b2].shroud_v, &m->fric[k]) ||
+		    (m->fric[k].kt > 0 && add_sliders(o.M, o.K, s, k, b2, p, &m->fric[k]))) {
 			bl_fail(e, "assembly: out of memory");
 			goto done;
 		}
+		if (m->fric[k].kt > 0)
+			p += 2;
 	}
 	s->M = bl_csc_from_triplet(o.M);
 	s->K = bl_csc_from_triplet(o.K);

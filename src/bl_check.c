@@ -22,6 +22,19 @@ static int check_section(const bl_section *s, int j, int k, bl_err *e)
 	return 0;
 }
 
+/* Extension fields of a blade (bl_extension.h); 0 is off. */
+static int check_blade_ext(const bl_blade_def *b, int j, bl_err *e)
+{
+	if (!isfinite(b->dm) || b->shroud.m + b->dm < 0)
+		return bl_fail(e, "blade %d: detuning mass dm = %g kg: must be finite and >= -m_s = %g kg "
+			       "(the shroud's mass stays >= 0)", j, b->dm, -b->shroud.m);
+	if (!NONNEG(b->cq))
+		return bl_fail(e, "blade %d: quadratic drag c_q = %g kg/m: must be >= 0 (0: none)", j, b->cq);
+	if (!isfinite(b->sensor_offset) || fabs(b->sensor_offset) > 1.0)
+		return bl_fail(e, "blade %d: sensor offset e = %g m: must be in [-1, 1] m", j, b->sensor_offset);
+	return 0;
+}
+
 static int check_blade(const bl_blade_def *b, int j, bl_err *e)
 {
 	const bl_material *m = &b->mat;
@@ -56,7 +69,7 @@ static int check_blade(const bl_blade_def *b, int j, bl_err *e)
 		return bl_fail(e, "blade %d: shroud inertia I_zeta = %g kg m^2: must be >= 0", j, s->Izeta);
 	if (b->lumped != 0 && b->lumped != 1)
 		return bl_fail(e, "blade %d: lumped = %d: must be 0 (consistent mass) or 1 (lumped)", j, b->lumped);
-	return 0;
+	return check_blade_ext(b, j, e);
 }
 
 static int check_friction(const bl_friction_def *f, int k, bl_err *e)
@@ -80,6 +93,14 @@ static int check_friction(const bl_friction_def *f, int k, bl_err *e)
 		return bl_fail(e, "friction element %d: static pull F_p = %g N: must be >= 0", k, f->Fp);
 	if (!f->law.mu)
 		return bl_fail(e, "friction element %d: no friction law", k);
+	if (!NONNEG(f->kt))
+		return bl_fail(e, "friction element %d: contact stiffness k_t = %g N/m: must be >= 0 (0: rigid contact)",
+			       k, f->kt);
+	if (f->kt > 0 && !POS(f->mp))
+		return bl_fail(e, "friction element %d: slider mass m_p = %g kg: must be > 0 with contact stiffness "
+			       "k_t = %g N/m", k, f->mp, f->kt);
+	if (f->kt == 0 && !NONNEG(f->mp))
+		return bl_fail(e, "friction element %d: slider mass m_p = %g kg: must be >= 0", k, f->mp);
 	return 0;
 }
 

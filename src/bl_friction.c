@@ -128,3 +128,25 @@ void bl_law_none(bl_law *law)
 	law_clear(law, "none");
 	law->mu = mu_none;
 }
+
+/* ---- quadratic drag: mu = c |c|, dmu/dc = 2 |c| (continuous, so no kink) ---- */
+static double mu_quadratic(const bl_law *law, double c, double *dmu)
+{
+	(void)law;
+	if (dmu)
+		*dmu = 2.0 * fabs(c);
+	return c * fabs(c);
+}
+
+void bl_law_quadratic(bl_law *law)
+{
+	law_clear(law, "quadratic");
+	law->mu = mu_quadratic;
+}
+
+static const bl_law quadratic_shared = { .name = "quadratic", .mu = mu_quadratic };
+
+const bl_law *bl_law_quadratic_shared(void)
+{
+	return &quadratic_shared;
+}

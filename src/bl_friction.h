@@ -21,4 +21,14 @@ int bl_law_coulomb(bl_law *law, double f, double eps, bl_err *e);
 /* A law with mu = 0 everywhere ("without element": f_s = f_d = 0). */
 void bl_law_none(bl_law *law);
 
+/* Quadratic (aerodynamic) drag: mu = c |c|, dmu/dc = 2 |c|, no parameters;
+ * the drag coefficient c_q (kg/m) is carried as the contact's normal
+ * force, so F = c_q |c| c. Smooth (C^1), no kinks; mu c = |c|^3 >= 0.
+ * Attached to a ground contact, its dissipation is counted by the
+ * integrator under "fric". */
+void bl_law_quadratic(bl_law *law);
+/* One shared, constant quadratic law (static lifetime), for contacts that
+ * must not point into an array owned by one system. */
+const bl_law *bl_law_quadratic_shared(void);
+
 #endif

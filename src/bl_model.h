@@ -45,6 +45,15 @@ typedef struct bl_blade_def {
 	int lumped;             /* 0: consistent mass (default), 1: lumped: half of
 				 * each element's rho A l, rho J_z l, rho J_p l on v,
 				 * psi, phi of each of its nodes, no coupling */
+	/* Extensions (bl_extension.h); 0 is off, the base model. */
+	double dm;              /* detuning-mass: mass added to the shroud, kg
+				 * (m_s + dm >= 0): in M, and in the centrifugal
+				 * force of S0; alpha, beta stay the blade's own */
+	double cq;              /* quadratic-damping: drag F = -c_q |v'| v' on the
+				 * shroud v, kg/m (>= 0): a ground contact with
+				 * the law bl_law_quadratic and N = c_q */
+	double sensor_offset;   /* sensor-offset: the sensor sees v + e phi at the
+				 * shroud, e in m (signal vsB); no dynamics */
 } bl_blade_def;
 
 /* Friction element k between blade k (contact A) and blade k+1 (contact B). */
@@ -56,6 +65,13 @@ typedef struct bl_friction_def {
 	double rA, rB;  /* contact arms, m */
 	double Fp;      /* static pull, N */
 	bl_law law;     /* friction law of both contacts */
+	/* contact-stiffness extension (bl_extension.h); kt = 0 is off: the
+	 * law acts at the shroud's contact point itself (rigid contact). With
+	 * kt > 0 each contact X gets a slider dof p_X of mass mp (> 0), a
+	 * spring kt between the contact point v_s + arm phi_s and p_X, and
+	 * the law acts on c_X = p_X' - v_e' (a Jenkins element). */
+	double kt;      /* tangential contact stiffness, N/m (>= 0) */
+	double mp;      /* slider mass, kg (> 0 when kt > 0) */
 } bl_friction_def;
 
 typedef enum { BL_DAMP_NONE, BL_DAMP_RATIO, BL_DAMP_ALPHABETA } bl_damp_kind;

@@ -112,6 +112,8 @@ typedef struct bl_blade_dofs {
 	int64_t first;      /* first global dof of the blade */
 	int nnodes;         /* free nodes (root removed); node k has dofs first+3k+{0,1,2} */
 	int64_t shroud_v, shroud_psi, shroud_phi;
+	double sensor_offset; /* e of the sensor-offset extension: the sensor
+			       * reads v + e phi of the shroud (m; 0: v) */
 } bl_blade_dofs;
 
 /* ---- the assembled system ----
@@ -120,7 +122,15 @@ typedef struct bl_blade_dofs {
  *   v_e of element 1, blade 2, v_e of element 2, ..., blade N,
  *   and for a ring v_e of element N (between blade N and blade 1) last.
  * Element k (0-based) follows blade k; blades[].first and element_dof[]
- * give the positions. */
+ * give the positions.
+ * Extension dofs come after all of these, outside every blade's range (a
+ * blade reduction keeps them as they are): the slider p_A, p_B of each
+ * friction element with contact stiffness (bl_friction_def.kt > 0), in
+ * element order; contacts[].dof_v of that element's contacts points at
+ * them (dof_phi = -1).
+ * Contacts: 2 per friction element (A, B) in element order, then one drag
+ * contact per blade with quadratic damping (side 'D', element -1,
+ * dof_phi = dof_e = -1: against the ground). */
 typedef struct bl_system {
 	int64_t n;                 /* number of dofs */
 	bl_csc *M, *B, *G, *K;     /* n x n each; G may have no entries at rest */
