@@ -11,8 +11,9 @@
  * uniform sampling, and gives exactly one amplitude per half cycle, which
  * is what the decay laws are stated in (Coulomb: a constant loss per cycle;
  * viscous: a constant ratio). Zero crossings use hysteresis: a new lobe
- * starts only when x passes the opposite level frac * (previous lobe peak),
- * so noise near zero does not split lobes.
+ * starts only when x passes the opposite level max(frac * (previous lobe
+ * peak), 3 sigma_noise), so noise near zero does not split lobes, and the
+ * envelope ends where the oscillation sinks into the noise.
  */
 #ifndef BL_COMPARE_H
 #define BL_COMPARE_H
@@ -37,11 +38,18 @@ typedef struct bl_oscill {
 	double *tz;         /* their times (linear interpolation) */
 	long np;            /* complete lobes (between two crossings) */
 	double *tp, *ap;    /* time and |x| of each lobe's peak: the envelope */
+	double sigma;       /* the noise deviation used for the floor */
 } bl_oscill;
 /* frac: hysteresis as a fraction of the previous lobe's peak (0.1 is good
- * for noise up to a few % of the amplitude); 0 gives the default 0.1. */
-int bl_oscill_find(const double *t, const double *x, long n, double frac, bl_oscill *o, bl_err *e);
+ * for noise up to a few % of the amplitude); 0 gives the default 0.1.
+ * sigma: the noise deviation for the floor 3 sigma; < 0: estimated from x
+ * (bl_noise_sigma). A simulation compared with a record takes the record's
+ * sigma, so that both envelopes end at the same level. */
+int bl_oscill_find(const double *t, const double *x, long n, double frac, double sigma, bl_oscill *o, bl_err *e);
 void bl_oscill_free(bl_oscill *o);
+/* Deviation of white noise in x, from the median absolute second
+ * difference: median|x[i+1] - 2x[i] + x[i-1]| / (0.6745 sqrt 6). */
+double bl_noise_sigma(const double *x, long n);
 
 /* Instantaneous frequency: f_j = 1 / (tz[j+2] - tz[j]) at the mid time,
  * with the mean amplitude of the two lobes in between. Arrays of
@@ -73,9 +81,12 @@ const char *bl_decay_name(bl_decay_law law);
 /* Beating over [from, to]: the envelope divided by its exponential fit (so a
  * decay is not taken for modulation), its modulation depth
  *   m = (max - min) / (max + min)
- * and period (mean interval between upward crossings of its mean, with
- * hysteresis of a quarter of the swing). present: m >= 0.1 and at least two
- * upward crossings (one whole period seen). */
+ * and period (mean interval between crossings of its mean in the same
+ * direction, up to up and down to down, with hysteresis of a quarter of
+ * the swing), from the lobes above 20 sigma (noise of 5 % or less, so that
+ * noise is not taken for modulation). present: m >= 0.1 and two whole periods seen (three
+ * crossings in the same direction): a single dip of the envelope, as when
+ * one of two modes dies out after a switch-off, is not beating. */
 typedef struct bl_beat {
 	int present;
 	double depth;

@@ -55,18 +55,44 @@ static int push(double **a, long n, long *cap, double v)
 	return 0;
 }
 
-int bl_oscill_find(const double *t, const double *x, long n, double frac, bl_oscill *o, bl_err *e)
+static int cmp_abs(const void *p, const void *q)
+{
+	double a = fabs(*(const double *)p), b = fabs(*(const double *)q);
+	return (a > b) - (a < b);
+}
+
+/* Robust estimate of white measurement noise: for noise of deviation s the
+ * second difference x[i+1] - 2 x[i] + x[i-1] has deviation s sqrt(6), and
+ * the median of |.| of a normal variable is 0.6745 of its deviation. A
+ * smooth signal sampled finely adds little to the second differences. */
+double bl_noise_sigma(const double *x, long n)
+{
+	if (n < 3)
+		return 0;
+	double *d = malloc((size_t)(n - 2) * sizeof *d);
+	if (!d)
+		return 0;
+	for (long i = 1; i + 1 < n; i++)
+		d[i - 1] = x[i + 1] - 2 * x[i] + x[i - 1];
+	qsort(d, (size_t)(n - 2), sizeof *d, cmp_abs);
+	double s = fabs(d[(n - 2) / 2]) / (0.6745 * sqrt(6.0));
+	free(d);
+	return s;
+}
+
+int bl_oscill_find(const double *t, const double *x, long n, double frac, double sigma, bl_oscill *o, bl_err *e)
 {
 	memset(o, 0, sizeof *o);
 	if (frac <= 0)
 		frac = 0.1;
-	double big = 0;
+	o->sigma = sigma < 0 ? bl_noise_sigma(x, n) : sigma;
+	double big = 0, floor3 = 3 * o->sigma;
 	for (long i = 0; i < n; i++)
 		big = fmax(big, fabs(x[i]));
 	long capz = 0, capp = 0, capa = 0, imax = -1, lastsign = -1;
 	int s = 0;              /* sign of the current lobe, 0 before the first */
 	int complete = 0;       /* the current lobe began at a crossing */
-	double level = 0.01 * big, m = 0;
+	double level = fmax(0.01 * big, floor3), m = 0;
 	for (long i = 0; i < n; i++) {
 		int sg = x[i] > 0 ? 1 : x[i] < 0 ? -1 : 0;
 		if (i > 0 && sg != 0 && (x[i - 1] > 0) != (x[i] > 0) && x[i - 1] != 0)
@@ -88,7 +114,7 @@ int bl_oscill_find(const double *t, const double *x, long n, double frac, bl_osc
 			if (push(&o->tz, o->nz, &capz, tz))
 				goto oom;
 			o->nz++;
-			level = frac * m;
+			level = fmax(frac * m, floor3);
 			complete = 1;
 			s = sg, m = fabs(x[i]), imax = i;
 			continue;
@@ -210,6 +236,8 @@ int bl_beating(const bl_oscill *o, double from, double to, bl_beat *b)
 	b->depth = NAN;
 	b->period = NAN;
 	long i0, m = window(o, from, to, &i0);
+	while (m > 0 && o->ap[i0 + m - 1] < 20 * o->sigma)
+		m--;    /* the tail in the noise */
 	if (m < 4)
 		return 0;
 	const double *tp = o->tp + i0, *ap = o->ap + i0;
@@ -226,22 +254,31 @@ int bl_beating(const bl_oscill *o, double from, double to, bl_beat *b)
 	}
 	mean /= m;
 	b->depth = (mx - mn) / (mx + mn);
-	double hi = mean + 0.25 * (mx - mean), lo = mean - 0.25 * (mean - mn), tfirst = NAN, tlast = NAN;
-	int below = 0;
-	long ups = 0;
+	/* crossings of the mean, up and down, with hysteresis of a quarter swing */
+	double hi = mean + 0.25 * (mx - mean), lo = mean - 0.25 * (mean - mn);
+	double first[2] = { NAN, NAN }, last[2] = { NAN, NAN };
+	long cnt[2] = { 0, 0 };
+	int state = 0;          /* -1 below lo, +1 above hi, 0 not yet */
 	for (long i = 0; i < m; i++) {
-		if (dv[i] < lo)
-			below = 1;
-		else if (below && dv[i] > hi) {
-			below = 0;
-			if (ups++ == 0)
-				tfirst = tp[i];
-			tlast = tp[i];
+		int now = dv[i] < lo ? -1 : dv[i] > hi ? 1 : state;
+		if (state != 0 && now != state) {
+			int up = now > 0;
+			if (cnt[up]++ == 0)
+				first[up] = tp[i];
+			last[up] = tp[i];
 		}
+		state = now;
 	}
 	free(dv);
-	if (ups >= 2)
-		b->period = (tlast - tfirst) / (ups - 1);
-	b->present = b->depth >= 0.1 && ups >= 2;
+	double span = 0;
+	long periods = 0, whole = 0;
+	for (int q = 0; q < 2; q++)
+		if (cnt[q] >= 2) {
+			span += last[q] - first[q], periods += cnt[q] - 1;
+			whole = cnt[q] - 1 > whole ? cnt[q] - 1 : whole;
+		}
+	if (periods > 0)
+		b->period = span / periods;
+	b->present = b->depth >= 0.1 && whole >= 2;
 	return 0;
 }

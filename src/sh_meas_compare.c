@@ -217,11 +217,56 @@ static void residual_lines(cmp *c, int j)
 	}
 }
 
+static int by_value(const void *p, const void *q)
+{
+	double a = *(const double *)p, b = *(const double *)q;
+	return (a > b) - (a < b);
+}
+
+/* Frequency against amplitude in the decay window: the mean instantaneous
+ * frequency of the half cycles in the upper quarter of amplitude (fhi) and
+ * in the lower quarter (flo). fhi != flo: the frequency depends on the
+ * amplitude (a nonlinear stiffness: sticking contacts stiffen at small
+ * amplitude, so flo > fhi). */
+static int freq_amp(cmp *c, const bl_oscill *o, double *fhi, double *flo)
+{
+	double *t, *f, *a;
+	long m = bl_instfreq(o, &t, &f, &a), k = 0;
+	*fhi = *flo = NAN;
+	if (m < 0)
+		return -1;
+	double *s = malloc(((size_t)m + 1) * sizeof *s);
+	if (!s) {
+		free(t), free(f), free(a);
+		return -1;
+	}
+	for (long i = 0; i < m; i++)
+		if (t[i] >= c->dfrom && t[i] <= c->to && isfinite(a[i]))
+			s[k++] = a[i];
+	if (k >= 8) {
+		qsort(s, (size_t)k, sizeof *s, by_value);
+		double alo = s[k / 4], ahi = s[k - 1 - k / 4], sh = 0, sl = 0;
+		long nh = 0, nl = 0;
+		for (long i = 0; i < m; i++) {
+			if (!(t[i] >= c->dfrom && t[i] <= c->to && isfinite(a[i])))
+				continue;
+			if (a[i] >= ahi)
+				sh += f[i], nh++;
+			if (a[i] <= alo)
+				sl += f[i], nl++;
+		}
+		*fhi = sh / nh;
+		*flo = sl / nl;
+	}
+	free(s), free(t), free(f), free(a);
+	return 0;
+}
+
 /* Decay law, frequency against amplitude and beating of x in the decay window. */
-static int decay_lines(cmp *c, int j, const char *who, const double *x, bl_oscill *o)
+static int decay_lines(cmp *c, int j, const char *who, const double *x, double sigma, bl_oscill *o)
 {
 	bl_err e;
-	if (bl_oscill_find(c->t, x, c->n, 0, o, &e))
+	if (bl_oscill_find(c->t, x, c->n, 0, sigma, o, &e))
 		return -1;
 	bl_decay d;
 	bl_beat b;
@@ -229,8 +274,7 @@ static int decay_lines(cmp *c, int j, const char *who, const double *x, bl_oscil
 		return -1;
 	char nm[64], ub[32];
 	printf("decay_law_%s_%s: %s\n", who, c->sig[j].name, bl_decay_name(d.law));
-	snprintf(nm, sizeof nm, "decay_peaks_%s", who);
-	line(c, nm, j, "", (double)d.npeaks);
+	printf("decay_peaks_%s_%s: %ld\n", who, c->sig[j].name, d.npeaks);
 	snprintf(nm, sizeof nm, "decay_rate_%s", who);
 	line(c, nm, j, "1/s", d.sigma);
 	snprintf(nm, sizeof nm, "zeta_%s", who);
@@ -244,6 +288,13 @@ static int decay_lines(cmp *c, int j, const char *who, const double *x, bl_oscil
 	line(c, nm, j, "", d.err_lin);
 	snprintf(nm, sizeof nm, "freq_%s", who);
 	line(c, nm, j, "hz", d.freq);
+	double fhi, flo;
+	if (freq_amp(c, o, &fhi, &flo))
+		return -1;
+	snprintf(nm, sizeof nm, "freq_high_amp_%s", who);
+	line(c, nm, j, "hz", fhi);
+	snprintf(nm, sizeof nm, "freq_low_amp_%s", who);
+	line(c, nm, j, "hz", flo);
 	printf("beating_%s_%s: %s\n", who, c->sig[j].name, b.present ? "yes" : "no");
 	snprintf(nm, sizeof nm, "beat_depth_%s", who);
 	line(c, nm, j, "", b.depth);
@@ -413,8 +464,11 @@ static lfi_status analyse(cmp *c, lfi_keys *k)
 	for (int j = 0; j < c->nsig && st == LFI_OK; j++) {
 		residual_lines(c, j);
 		bl_oscill o[2] = { { 0 }, { 0 } };
-		if (decay_lines(c, j, "record", c->rec + j * c->n, &o[0]) ||
-		    decay_lines(c, j, "sim", c->sim + j * c->n, &o[1])) {
+		/* the record's noise floor ends both envelopes */
+		double sigma = bl_noise_sigma(c->rec + j * c->n, c->n);
+		line(c, "noise_record", j, c->sig[j].unit, sigma);
+		if (decay_lines(c, j, "record", c->rec + j * c->n, sigma, &o[0]) ||
+		    decay_lines(c, j, "sim", c->sim + j * c->n, sigma, &o[1])) {
 			lfi_error(c->in, "out of memory");
 			st = LFI_ERROR;
 		}

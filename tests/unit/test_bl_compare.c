@@ -30,7 +30,7 @@ static void test_viscous(void)
 	bl_oscill o;
 	bl_err e;
 	bl_decay d;
-	CHECK(bl_oscill_find(t, x, n, 0, &o, &e) == 0, "viscous-oscill");
+	CHECK(bl_oscill_find(t, x, n, 0, -1, &o, &e) == 0, "viscous-oscill");
 	CHECK(o.np > 200, "viscous-lobes");
 	CHECK(bl_decay_fit(&o, 0, 1, 0.05, &d) == 0, "viscous-fit");
 	CHECK_STR(bl_decay_name(d.law), "viscous", "viscous-law");
@@ -51,7 +51,7 @@ static void test_coulomb(void)
 	bl_oscill o;
 	bl_err e;
 	bl_decay d;
-	CHECK(bl_oscill_find(t, x, n, 0, &o, &e) == 0, "coulomb-oscill");
+	CHECK(bl_oscill_find(t, x, n, 0, -1, &o, &e) == 0, "coulomb-oscill");
 	CHECK(bl_decay_fit(&o, 0, 1, 0.05, &d) == 0, "coulomb-fit");
 	CHECK_STR(bl_decay_name(d.law), "coulomb", "coulomb-law");
 	tlib_close(d.slope, slope, 0.02, 0, "coulomb-slope");
@@ -72,7 +72,7 @@ static void test_other(void)
 	bl_oscill o;
 	bl_err e;
 	bl_decay d;
-	bl_oscill_find(t, x, n, 0, &o, &e);
+	bl_oscill_find(t, x, n, 0, -1, &o, &e);
 	bl_decay_fit(&o, 0.3, 1, 0.05, &d);
 	CHECK_STR(bl_decay_name(d.law), "other", "other-law");
 	bl_oscill_free(&o);
@@ -99,7 +99,7 @@ static void test_two_sines(void)
 	}
 	bl_oscill o;
 	bl_beat b;
-	bl_oscill_find(t, x, n, 0, &o, &e);
+	bl_oscill_find(t, x, n, 0, -1, &o, &e);
 	CHECK(bl_beating(&o, 0, 2, &b) == 0, "beating-run");
 	CHECK(b.present, "beating-present");
 	tlib_close(b.period, 1 / (f2 - f1), 0.02, 0, "beating-period");
@@ -108,7 +108,7 @@ static void test_two_sines(void)
 	for (long i = 0; i < n; i++)
 		x[i] = 1e-3 * sin(2 * M_PI * f1 * t[i]);
 	bl_oscill o1;
-	bl_oscill_find(t, x, n, 0, &o1, &e);
+	bl_oscill_find(t, x, n, 0, -1, &o1, &e);
 	bl_beating(&o1, 0, 2, &b);
 	CHECK(!b.present, "beating-absent");
 	bl_spectrum s1;
@@ -153,7 +153,7 @@ static void test_chirp(void)
 		x[i] = sin(2 * M_PI * (f0 * t[i] + 0.5 * k * t[i] * t[i]));
 	bl_oscill o;
 	bl_err e;
-	bl_oscill_find(t, x, n, 0, &o, &e);
+	bl_oscill_find(t, x, n, 0, -1, &o, &e);
 	double *ti, *fi, *ai, worst = 0;
 	long m = bl_instfreq(&o, &ti, &fi, &ai);
 	CHECK(m > 200, "chirp-count");
@@ -179,8 +179,22 @@ static void test_noise_hysteresis(void)
 	}
 	bl_oscill o;
 	bl_err e;
-	bl_oscill_find(t, x, n, 0, &o, &e);
+	bl_oscill_find(t, x, n, 0, -1, &o, &e);
 	tlib_check(o.nz >= 98 && o.nz <= 100, "noise-crossings", "%ld crossings, want 99", o.nz);
+	/* uniform noise of width 0.04: deviation 0.04 / sqrt(12) */
+	tlib_close(bl_noise_sigma(x, n), 0.04 / sqrt(12.0), 0.1, 0, "noise-sigma");
+	bl_oscill_free(&o);
+	/* a decay into noise: the envelope stops near 3 sigma, no spurious lobes */
+	for (long i = 0; i < n; i++) {
+		s = s * 6364136223846793005ULL + 1442695040888963407ULL;
+		double u = (double)(s >> 11) / 9007199254740992.0 - 0.5;
+		x[i] = exp(-5 * t[i]) * sin(2 * M_PI * 50 * t[i]) + 0.02 * u;
+	}
+	bl_oscill_find(t, x, n, 0, -1, &o, &e);
+	double worst = 0;
+	for (long i = 1; i < o.nz; i++)
+		worst = fmax(worst, fabs((o.tz[i] - o.tz[i - 1]) - 0.01));
+	tlib_check(worst < 0.002, "noise-decay-no-spurious", "half periods off by up to %g s", worst);
 	bl_oscill_free(&o);
 	free(t), free(x);
 }
