@@ -1,6 +1,8 @@
 /* sh_bl_signal.c: names of the signals a run records, and their values.
  *
  *   vB psiB phiB          shroud of blade B (1-based): v (m), psi, phi (rad)
+ *   vsB                   what the sensor of blade B reads: v + e phi (m), e the
+ *                         sensor offset of the blade (extension sensor-offset; 0: v)
  *   vB_N psiB_N phiB_N    node N of blade B (N = 1 ... elements; the last is the shroud)
  *   vdotB psidotB phidotB velocities (also with _N)
  *   veK vedotK            friction element K: v_e (m), its velocity (m/s)
@@ -16,7 +18,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-enum { SH_SIG_Q, SH_SIG_QD, SH_SIG_SLIP, SH_SIG_FT, SH_SIG_N, SH_SIG_FORCE, SH_SIG_ENERGY };
+enum { SH_SIG_Q, SH_SIG_QD, SH_SIG_SLIP, SH_SIG_FT, SH_SIG_N, SH_SIG_FORCE, SH_SIG_ENERGY, SH_SIG_SENSOR };
 
 static const char *const energy_names[] = { "ekin", "epot", "work", "visc", "fric", "balance" };
 
@@ -129,14 +131,15 @@ int sh_signal_parse(lfi_interp *in, const bl_system *sys, const char *name, sh_s
 	long num, node;
 	int r = 0;
 	if (split_name(name, pre, sizeof pre, &num, &node) == 0) {
-		if (node == 0 && strcmp(pre, "force") == 0) {
+		int isforce = strcmp(pre, "force") == 0, issensor = strcmp(pre, "vs") == 0;
+		if (node == 0 && (isforce || issensor)) {
 			if (num < 1 || num > sys->nblades) {
 				lfi_error_at_arg(in, argi, "signal '%s': no blade %ld (the model has blades 1 ... %d)", name, num, sys->nblades);
 				return -1;
 			}
-			sig->kind = SH_SIG_FORCE;
+			sig->kind = isforce ? SH_SIG_FORCE : SH_SIG_SENSOR;
 			sig->index = num - 1;
-			sig->unit = "N";
+			sig->unit = isforce ? "N" : "m";
 			return 0;
 		}
 		r = dof_signal(in, sys, pre, num, node, sig, argi);
@@ -146,7 +149,7 @@ int sh_signal_parse(lfi_interp *in, const bl_system *sys, const char *name, sh_s
 	if (r < 0)
 		return -1;
 	if (r == 0) {
-		lfi_error_at_arg(in, argi, "unknown signal '%s': expected vB psiB phiB (shroud of blade B), vB_N (node N), "
+		lfi_error_at_arg(in, argi, "unknown signal '%s': expected vB psiB phiB (shroud of blade B), vsB (its sensor), vB_N (node N), "
 				 "vdotB ..., veK, slipAK slipBK ftAK ftBK nAK nBK (friction element K), forceB, "
 				 "or ekin epot work visc fric balance", name);
 		return -1;
@@ -169,6 +172,10 @@ double sh_signal_value(const sh_signal *sig, const bl_system *sys, double t, con
 		return info->ftan[sig->index];
 	case SH_SIG_N:
 		return sys->contacts[sig->index].normal;
+	case SH_SIG_SENSOR: {
+		const bl_blade_dofs *b = &sys->blades[sig->index];
+		return q[b->shroud_v] + b->sensor_offset * q[b->shroud_phi];
+	}
 	case SH_SIG_FORCE: {
 		double f = 0;
 		for (int k = 0; k < sys->nforces; k++)
@@ -197,6 +204,8 @@ int sh_signal_defaults(const bl_system *sys, sh_signal **out, int *n)
 		s[k++].unit = "m";
 	}
 	for (int c = 0; c < nc; c++) {
+		if (sys->contacts[c].element < 0)
+			continue;   /* a drag contact of quadratic-damping: no slip signal */
 		snprintf(s[k].name, sizeof s[k].name, "slip%c%d", sys->contacts[c].side, sys->contacts[c].element + 1);
 		s[k].kind = SH_SIG_SLIP;
 		s[k].index = c;

@@ -6,6 +6,7 @@
 #include "sh_commands.h"
 #include "sh_bl.h"
 #include "sh_meas.h"
+#include "sh_ext.h"
 
 #include <stddef.h>
 
@@ -62,6 +63,7 @@ const sh_command sh_command_table[] = {
 static int (*const sh_modules[])(lfi_interp *in) = {
 	sh_bl_register,
 	sh_meas_register,
+	sh_ext_register,
 	NULL
 };
 
