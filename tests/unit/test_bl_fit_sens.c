@@ -1,0 +1,119 @@
+/* test_bl_fit_sens.c: CVODES forward sensitivities to the friction law's
+ * parameters (bl_sens) against central differences of two whole runs
+ * (bl_integrate) on the identification rig of MODEL.md 7, shortened. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include "tlib.h"
+#include "bl_model.h"
+#include "bl_friction.h"
+#include "bl_sens.h"
+
+#define NT 301
+static double T[NT];
+static int64_t DOF;
+
+typedef struct col { double v[NT]; double s[4][NT]; } col;
+
+static int take(void *ctx, long i, double t, const double *y, const double *const *s)
+{
+	col *c = ctx;
+	(void)t;
+	c->v[i] = y[DOF];
+	for (int k = 0; k < 4; k++)
+		c->s[k][i] = s[k][DOF];
+	return 0;
+}
+
+static int take_run(void *ctx, double t, const double *q, const double *qd, const bl_run_info *info)
+{
+	double *v = ctx;
+	(void)t, (void)qd;
+	v[info->index] = q[DOF];
+	return 0;
+}
+
+static bl_model *rig(void)
+{
+	bl_err e;
+	bl_model *m = bl_model_reference(2, 0, 5, &e);
+	m->fric[0].Fp = 10;
+	m->exc.kind = BL_EXC_HARMONIC;
+	m->exc.F0 = 15;
+	m->exc.freq = 131.65;
+	m->exc.phase_given = 1;
+	m->exc.phase = M_PI;
+	m->exc.t_off = 0.02;
+	return m;
+}
+
+static void run_v(bl_model *m, int k, double p, double *v)
+{
+	double q[4];
+	memcpy(q, m->fric[0].law.p, sizeof q);
+	double p0 = q[k];
+	q[k] = p;
+	bl_err e;
+	bl_law_paper(&m->fric[0].law, q[0], q[1], q[2], q[3], &e);
+	bl_system *s = bl_assemble(m, &e);
+	bl_run_opts o;
+	bl_run_opts_default(&o);
+	o.rtol = 1e-8;
+	o.atol = 1e-13;
+	o.t1 = T[NT - 1];
+	o.tout = T;
+	o.ntout = NT;
+	bl_run_result r;
+	bl_integrate(s, &o, take_run, v, &r, &e);
+	bl_system_free(s);
+	q[k] = p0;
+	bl_law_paper(&m->fric[0].law, q[0], q[1], q[2], q[3], &e);   /* restore */
+}
+
+int main(void)
+{
+	for (int i = 0; i < NT; i++)
+		T[i] = i * 1e-4;
+	bl_err e = { "" };
+	bl_model *m = rig();
+	bl_system *s = bl_assemble(m, &e);
+	DOF = s->blades[1].shroud_v;
+	bl_run_opts o;
+	bl_run_opts_default(&o);
+	o.rtol = 1e-8;
+	o.atol = 1e-13;
+	o.t1 = T[NT - 1];
+	o.tout = T;
+	o.ntout = NT;
+	int par[4] = { BL_SENS_FS, BL_SENS_FD, BL_SENS_D, BL_SENS_CR };
+	col *c = calloc(1, sizeof *c);
+	bl_run_result res;
+	int rc = bl_sens_integrate(s, &o, 4, par, take, c, &res, &e);
+	if (!tlib_check(rc == 0, "sens-run", "%s", e.msg))
+		return tlib_done();
+	fprintf(stderr, "sensitivities: %ld steps, %.3g s\n", res.stats.steps, res.wall_s);
+	double base[NT];
+	run_v(m, 0, m->fric[0].law.p[0], base);
+	double worst = 0, big = 0;
+	for (int i = 0; i < NT; i++)
+		worst = fmax(worst, fabs(base[i] - c->v[i])), big = fmax(big, fabs(base[i]));
+	tlib_check(worst < 1e-4 * big, "sens-state-matches-run", "state differs by %g of %g", worst, big);
+	static const char *const names[4] = { "sens-fs", "sens-fd", "sens-d", "sens-cr" };
+	for (int k = 0; k < 4; k++) {
+		double p = m->fric[0].law.p[k], h = 1e-3 * p, vp[NT], vm[NT];
+		run_v(m, k, p + h, vp);
+		run_v(m, k, p - h, vm);
+		double err = 0, mag = 0;
+		for (int i = 0; i < NT; i++) {
+			double fd = (vp[i] - vm[i]) / (2 * h);
+			err = fmax(err, fabs(fd - c->s[k][i]));
+			mag = fmax(mag, fabs(fd));
+		}
+		fprintf(stderr, "%s: max |FD| %g, max |FD - CVODES| %g\n", names[k], mag, err);
+		tlib_check(err < 0.02 * mag + 1e-12, names[k], "CVODES differs from FD by %g of %g", err, mag);
+	}
+	free(c);
+	bl_system_free(s);
+	bl_model_free(m);
+	return tlib_done();
+}
