@@ -8,6 +8,7 @@
 
 void bl_fit_opts_default(bl_fit_opts *o)
 {
+	o->jac = NULL;
 	o->step = 1e-3;
 	o->central = 1;
 	o->max_evals = 0;
@@ -140,6 +141,21 @@ static int lm_fcn(void *p, int m, int n, const double *x, double *fvec, double *
 			c->failed = 1;
 			return -1;
 		}
+		return 0;
+	}
+	if (c->o->jac) {
+		/* the caller's d r / d p, times dp / dtheta */
+		double *dp = c->th;     /* scratch, n */
+		for (int j = 0; j < n; j++)
+			c->p[j] = bl_fit_from_theta(&c->par[j], x[j], &dp[j]);
+		c->evals++;
+		if (c->o->jac(c->ctx, c->p, c->r1, fjac, c->e)) {
+			c->failed = 1;
+			return -1;
+		}
+		for (int j = 0; j < n; j++)
+			for (int i = 0; i < m; i++)
+				fjac[i + (size_t)j * ldfjac] *= dp[j];
 		return 0;
 	}
 	for (int j = 0; j < n; j++)

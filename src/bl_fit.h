@@ -6,9 +6,10 @@
  *   lower lo only    p = lo + e^theta
  *   upper hi only    p = hi - e^theta
  *   lo and hi        p = lo + (hi - lo) / (1 + e^-theta)   (smooth, logistic)
- * The Jacobian d r / d theta is by finite differences of the residual
- * function (central by default: (r(theta + h) - r(theta - h)) / (2 h), h
- * the step given; for the log transform h is a relative step of p).
+ * The Jacobian d r / d theta is the caller's d r / d p (bl_fit_opts.jac)
+ * times dp/dtheta, or by finite differences of the residual function
+ * (central by default: (r(theta + h) - r(theta - h)) / (2 h), h the step
+ * given; for the log transform h is a relative step of p).
  * Standard errors from the linearization at the solution:
  *   cov(theta) = s^2 (J^T J)^-1,  s^2 = sum r^2 / (m - n),
  *   se(p_j) = |dp_j/dtheta_j| sqrt(cov_jj),
@@ -27,7 +28,12 @@ typedef struct bl_fit_param {
 /* Residuals r[0..m-1] at parameters p[0..n-1]; 0, or -1 with e set. */
 typedef int (*bl_fit_fn)(void *ctx, const double *p, double *r, bl_err *e);
 
+/* Residuals r[0..m-1] and their Jacobian J[i + j m] = d r_i / d p_j at p
+ * (from forward sensitivities, say); 0, or -1 with e set. */
+typedef int (*bl_fit_jac_fn)(void *ctx, const double *p, double *r, double *J, bl_err *e);
+
 typedef struct bl_fit_opts {
+	bl_fit_jac_fn jac;  /* NULL: finite differences of the residual function */
 	double step;        /* finite-difference step in theta (default 1e-3) */
 	int central;        /* 1: central differences (default), 0: forward */
 	int max_evals;      /* residual evaluations of the iteration (default 100 n) */

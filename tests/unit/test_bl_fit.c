@@ -28,6 +28,14 @@ static int decay_resid(void *ctx, const double *p, double *r, bl_err *e)
 	return 0;
 }
 
+static int decay_jac(void *ctx, const double *p, double *r, double *J, bl_err *e)
+{
+	decay_resid(ctx, p, r, e);
+	for (int i = 0; i < M; i++)
+		J[i] = -2 * T[i] * exp(-p[0] * T[i]);
+	return 0;
+}
+
 static int fail_resid(void *ctx, const double *p, double *r, bl_err *e)
 {
 	(void)ctx, (void)p, (void)r;
@@ -85,6 +93,15 @@ static void test_decay(void)
 	CHECK(rc == 0, "decay-fit");
 	tlib_close(par[0].value, 3, 1e-6, 0, "decay-k");
 	CHECK(res.rms < 1e-8, "decay-rms");
+	bl_fit_result_free(&res);
+	bl_fit_opts o;
+	bl_fit_opts_default(&o);
+	o.jac = decay_jac;
+	par[0].value = 0.3;
+	rc = bl_fit_lm(1, par, M, decay_resid, NULL, &o, &res, &e);
+	CHECK(rc == 0, "decay-fit-analytic-jacobian");
+	tlib_close(par[0].value, 3, 1e-6, 0, "decay-k-analytic-jacobian");
+	CHECK(res.evals < 30, "decay-analytic-jacobian-evals");
 	bl_fit_result_free(&res);
 	rc = bl_fit_lm(1, par, M, fail_resid, NULL, NULL, &res, &e);
 	CHECK(rc == -1 && strcmp(e.msg, "solver failed") == 0, "failure-passed-on");
