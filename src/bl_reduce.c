@@ -378,6 +378,7 @@ static int copy_meta(const bl_system *s, const bl_reduction *r, bl_system *rs)
 		d->shroud_phi = r->map[s->blades[b].shroud_phi];
 		d->first = d->shroud_v;
 		d->nnodes = 1;
+		d->sensor_offset = s->blades[b].sensor_offset;
 		rs->alpha[b] = s->alpha ? s->alpha[b] : 0.0;
 		rs->beta[b] = s->beta ? s->beta[b] : 0.0;
 	}

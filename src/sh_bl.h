@@ -10,6 +10,7 @@
 #include "lfi.h"
 #include "bl_model.h"
 #include "bl_integrate.h"
+#include "bl_reduce.h"
 
 #define SH_NAME_MAX 64
 
@@ -25,6 +26,7 @@ typedef struct sh_signal {
 	const char *unit;
 	int kind;          /* SH_SIG_* in sh_bl_signal.c */
 	int64_t index;     /* dof, contact, force or energy index */
+	const bl_reduction *red; /* during a reduced run: recovers interior dofs */
 } sh_signal;
 
 /* A finished (or stopped) run: nrows samples of t and nsig signals, stored
@@ -88,6 +90,10 @@ bl_system *sh_assemble(lfi_interp *in, sh_session *s);
 /* ---- signals (sh_bl_signal.c) ---- */
 /* Parses a signal name against the system; error with the list of kinds. */
 int sh_signal_parse(lfi_interp *in, const bl_system *sys, const char *name, sh_signal *sig, int argi);
+/* For a run of a reduced system: a dof signal parsed against the full
+ * system reads the reduced state (a kept dof) or is recovered through the
+ * reduction basis (an interior dof). sig->red must be cleared after the run. */
+void sh_signal_reduce(sh_signal *sig, const bl_reduction *r);
 /* Value of the signal at an output. */
 double sh_signal_value(const sh_signal *sig, const bl_system *sys, double t, const double *q,
 		       const double *qd, const bl_run_info *info);

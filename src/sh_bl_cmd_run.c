@@ -21,6 +21,7 @@ static const lfi_keyspec run_keys[] = {
 	{ "out", LFI_KEY_STRING, 0, NULL, "none (default), - for standard output, or a file" },
 	{ "max_steps", LFI_KEY_INT, 0, NULL, "limit on solver steps" },
 	{ "quiet", LFI_KEY_BOOL, 0, NULL, "no statistics line on standard error" },
+	{ "reduce", LFI_KEY_INT, 0, NULL, "Craig-Bampton reduction: fixed-interface modes kept per blade (default none)" },
 	{ NULL, 0, 0, NULL, NULL }
 };
 
@@ -184,6 +185,32 @@ static lfi_status run_output(lfi_interp *in, const sh_run *r, sh_afile *f, const
 	return LFI_OK;
 }
 
+/* reduce=K: the Craig-Bampton reduction of sys with K fixed-interface
+ * modes per blade (shroud nodes and friction elements stay physical); the
+ * signals, parsed against the full system, are mapped onto it. */
+static lfi_status run_reduction(lfi_interp *in, lfi_keys *k, const bl_system *sys, sh_run *r,
+				bl_reduction **red)
+{
+	long long K;
+	*red = NULL;
+	if (!lfi_keys_has(k, "reduce"))
+		return LFI_OK;
+	if (lfi_keys_int(in, k, "reduce", 0, &K))
+		return LFI_ERROR;
+	if (K < 0 || K > 100000) {
+		lfi_keys_error(in, k, "reduce", "got %lld; must be 0 (static condensation) ... 100000", K);
+		return LFI_ERROR;
+	}
+	bl_err e = { "" };
+	if (!(*red = bl_reduce(sys, (int)K, &e))) {
+		lfi_keys_error(in, k, "reduce", "%s", e.msg);
+		return LFI_ERROR;
+	}
+	for (int i = 0; i < r->nsig; i++)
+		sh_signal_reduce(&r->sig[i], *red);
+	return LFI_OK;
+}
+
 static lfi_status run_integrate(lfi_interp *in, sh_session *s, lfi_keys *k, const bl_system *sys, sh_run *r)
 {
 	bl_run_opts o;
@@ -201,9 +228,21 @@ static lfi_status run_integrate(lfi_interp *in, sh_session *s, lfi_keys *k, cons
 		return LFI_ERROR;
 	}
 	r->method = o.method;
-	run_ctx c = { in, sys, r, o.t1, isatty(2), wall_now(), 0 };
+	bl_reduction *red = NULL;
+	const bl_system *run_sys = sys;
+	if (run_reduction(in, k, sys, r, &red) != LFI_OK) {
+		if (f)
+			sh_afile_abort(f);
+		return LFI_ERROR;
+	}
+	if (red)
+		run_sys = bl_reduction_system(red);
+	run_ctx c = { in, run_sys, r, o.t1, isatty(2), wall_now(), 0 };
 	bl_err e = { "" };
-	int rc = bl_integrate(sys, &o, record, &c, &r->res, &e);
+	int rc = bl_integrate(run_sys, &o, record, &c, &r->res, &e);
+	for (int i = 0; i < r->nsig; i++)
+		r->sig[i].red = NULL;
+	bl_reduction_free(red);
 	if (c.progress)
 		fprintf(stderr, "\r\033[K");
 	if (!quiet)

@@ -131,7 +131,7 @@ static const sh_bl_cmd table[] = {
 	  "  campbell rpm=[range 0 400 50] scope=blade",
 	  KEYS("rpm", "count", "scope") },
 	{ "run", sh_cmd_run,
-	  "run ?name=NAME? ?duration=S? ?method=bdf|bs23? ?rtol=R? ?atol=A? ?dt=S? ?events=BOOL? ?record=LIST? ?out=none|-|PATH? ?max_steps=N? ?quiet=BOOL?",
+	  "run ?name=NAME? ?duration=S? ?method=bdf|bs23? ?rtol=R? ?atol=A? ?dt=S? ?events=BOOL? ?record=LIST? ?out=none|-|PATH? ?max_steps=N? ?quiet=BOOL? ?reduce=K?",
 	  "Integrates the current model from rest over duration seconds (default 1) and records the "
 	  "signals of record= (see signals; default v of each shroud and each slip velocity) every dt "
 	  "seconds (default 1e-4) from the solver's interpolant. method=bdf (default) is CVODES' "
@@ -142,8 +142,14 @@ static const sh_bl_cmd table[] = {
 	  "written as columns to standard output with out=- or to a file with out=PATH (atomically). "
 	  "Solver statistics go to standard error (unless quiet=yes) and are kept for 'runs'. A solver "
 	  "failure is an error that names the time and the reason; the samples up to it are kept. "
-	  "Ctrl-C stops the run and keeps what was computed.",
-	  KEYS("name", "duration", "method", "rtol", "atol", "dt", "events", "record", "out", "max_steps", "quiet") },
+	  "Ctrl-C stops the run and keeps what was computed.\n\n"
+	  "reduce=K integrates a Craig-Bampton reduction of the model instead: each blade keeps its "
+	  "shroud node physical and its K lowest fixed-interface modes (K = 0 is static "
+	  "condensation); friction elements are untouched. With K = 6 the lowest frequencies "
+	  "of the reference couple agree to 1e-4 and a run is several times faster; interior "
+	  "signals such as v2_3 are recovered through the reduction basis.\n\n"
+	  "  run name=fast duration=1 method=bs23 reduce=6 record={v2 slipB1}",
+	  KEYS("name", "duration", "method", "rtol", "atol", "dt", "events", "record", "out", "max_steps", "quiet", "reduce") },
 	{ "table", sh_cmd_table, "table ?run=NAME? ?signals=LIST? ?from=S? ?to=S? ?out=-|PATH?",
 	  "Writes recorded signals of a run (default the latest) as columns under a '#' header naming "
 	  "each column and its unit, to standard output (default) or atomically to a file.",

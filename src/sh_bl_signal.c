@@ -18,7 +18,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-enum { SH_SIG_Q, SH_SIG_QD, SH_SIG_SLIP, SH_SIG_FT, SH_SIG_N, SH_SIG_FORCE, SH_SIG_ENERGY, SH_SIG_SENSOR };
+enum { SH_SIG_Q, SH_SIG_QD, SH_SIG_SLIP, SH_SIG_FT, SH_SIG_N, SH_SIG_FORCE, SH_SIG_ENERGY, SH_SIG_SENSOR,
+       SH_SIG_QX, SH_SIG_QDX /* interior dof of a reduced run, index in the full system */ };
 
 static const char *const energy_names[] = { "ekin", "epot", "work", "visc", "fric", "balance" };
 
@@ -157,6 +158,19 @@ int sh_signal_parse(lfi_interp *in, const bl_system *sys, const char *name, sh_s
 	return 0;
 }
 
+void sh_signal_reduce(sh_signal *sig, const bl_reduction *r)
+{
+	if (sig->kind != SH_SIG_Q && sig->kind != SH_SIG_QD)
+		return;
+	int64_t k = bl_reduction_map(r, sig->index);
+	if (k >= 0) {
+		sig->index = k;
+		return;
+	}
+	sig->kind = sig->kind == SH_SIG_Q ? SH_SIG_QX : SH_SIG_QDX;
+	sig->red = r;
+}
+
 double sh_signal_value(const sh_signal *sig, const bl_system *sys, double t, const double *q,
 		       const double *qd, const bl_run_info *info)
 {
@@ -166,6 +180,10 @@ double sh_signal_value(const sh_signal *sig, const bl_system *sys, double t, con
 		return q[sig->index];
 	case SH_SIG_QD:
 		return qd[sig->index];
+	case SH_SIG_QX:
+		return bl_reduce_dof(sig->red, q, sig->index);
+	case SH_SIG_QDX:
+		return bl_reduce_dof(sig->red, qd, sig->index);
 	case SH_SIG_SLIP:
 		return info->slip[sig->index];
 	case SH_SIG_FT:

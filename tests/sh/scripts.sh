@@ -109,3 +109,23 @@ if script ring60 scripts/ring60.bsh duration=0.05; then
 	check ring60-sixty-blades "$(grep -c '^peak_v[0-9]*_m:' "$o") == 60"
 	check ring60-cyclic-symmetry "$lo > 0 && ($hi - $lo) < 1e-6 * $hi"
 fi
+
+# reduce=6 (Craig-Bampton) against the full model over task 1's first
+# 0.2 s: shroud, interior node and slip agree to 1e-3 of their peaks.
+cat >"$tmp/reduce.bsh" <<'BSH'
+reference blades=2
+speed rpm=263.3
+excite harmonic amplitude=15 frequency=131.65
+run name=f duration=0.2 record={v2 v2_3 slipB1} quiet=yes rtol=1e-7
+run name=r duration=0.2 record={v2 v2_3 slipB1} quiet=yes rtol=1e-7 reduce=6
+foreach s {v2 v2_3 slipB1} {
+	puts "full_$s: [stat peak run=f signal=$s]"
+	puts "reduced_$s: [stat peak run=r signal=$s]"
+}
+BSH
+if script reduce "$tmp/reduce.bsh"; then
+	for s in v2 v2_3 slipB1; do
+		f=$(fig "$tmp/reduce.out" full_$s) r=$(fig "$tmp/reduce.out" reduced_$s)
+		check reduce6-agrees-$s "($f - $r)^2 < (1e-3 * $f)^2 && $f > 0"
+	done
+fi
