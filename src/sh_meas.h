@@ -43,6 +43,18 @@ lfi_status sh_meas_solver_keys(lfi_interp *in, lfi_keys *k, bl_run_opts *o);
 int sh_meas_simulate(const bl_system *sys, const bl_run_opts *base, const double *t, long n,
 		     const sh_signal *sig, int nsig, double *y, lfi_interp *in,
 		     bl_run_result *res, bl_err *e);
+/* Index of a parameter of the friction law (31) for bl_sens (fs 0, fd 1,
+ * d 2, cr 3), or -1. */
+int sh_meas_law_param(const char *name);
+/* 1 if the signal is a linear function of the state (v, psi, phi, their
+ * velocities, v_e, the sensor), so its sensitivity is the signal of the
+ * state's sensitivity. */
+int sh_meas_state_signal(const sh_signal *sig);
+/* As sh_meas_simulate, with CVODES forward sensitivities to the law
+ * parameters par[0..np-1]: dy[(k * nsig + c) * n + i] = d y_c(t_i) / d p_k. */
+int sh_meas_simulate_sens(bl_system *sys, const bl_run_opts *base, const double *t, long n,
+			  const sh_signal *sig, int nsig, int np, const int *par, double *y, double *dy,
+			  bl_run_result *res, bl_err *e);
 /* A unit as a name suffix, as stats writes it: m/s -> mps. */
 const char *sh_meas_unit_suffix(const char *u, char *buf, size_t n);
 /* Makes a run from columns (t, y[c * n + i]) for plot and table. */

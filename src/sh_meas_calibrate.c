@@ -3,9 +3,11 @@
  * bounds by transformation). Each residual evaluation assembles the model
  * with the trial parameters and integrates it at the record's times; the
  * residual of signal j at sample i is (sim - rec) / rms_j(rec), so signals
- * of different units weigh alike. The Jacobian is by finite differences of
- * whole simulations (central, step relative to the parameter), NOT by
- * CVODES forward sensitivities. */
+ * of different units weigh alike. The Jacobian comes from CVODES forward
+ * sensitivities (bl_sens: one run gives the residual and every column)
+ * when the parameters are those of the friction law (31) and the signals
+ * are state signals; otherwise by finite differences of whole simulations
+ * (central or forward, step relative to the parameter). */
 #include "sh_meas.h"
 #include "bl_fit.h"
 
@@ -21,7 +23,8 @@ static const lfi_keyspec cal_keys[] = {
 	{ "from", LFI_KEY_DOUBLE, 0, NULL, "start of the fitted window, s" },
 	{ "to", LFI_KEY_DOUBLE, 0, NULL, "end of the fitted window, s" },
 	{ "step", LFI_KEY_DOUBLE, 0, NULL, "finite-difference step, relative (default 0.01)" },
-	{ "jacobian", LFI_KEY_ENUM, 0, "central|forward", "finite differences (default central)" },
+	{ "jacobian", LFI_KEY_ENUM, 0, "auto|cvodes|central|forward",
+	  "CVODES sensitivities or finite differences (default cvodes where possible, else central)" },
 	{ "max_runs", LFI_KEY_INT, 0, NULL, "most solver runs of the iteration (default 30 per parameter)" },
 	{ "set", LFI_KEY_BOOL, 0, NULL, "leave the fitted values in the model (default yes)" },
 	{ "rtol", LFI_KEY_DOUBLE, 0, NULL, "relative tolerance of the simulations (default 1e-6)" },
@@ -45,10 +48,25 @@ typedef struct cal {
 	const double *t;
 	double *scale, *sim, *r0, *rbest;
 	double ssbest;
-	long runs;
+	long runs, sens_runs;
+	int *lawpar;                /* law (31) index of each parameter (CVODES Jacobian) */
+	double *dsim;               /* np x nsig x n sensitivities */
 	bl_run_opts o;
 	int quiet;
+	const char *jac_name;
 } cal;
+
+/* The CVODES Jacobian applies: law parameters of law (31), state signals. */
+static int can_sens(const cal *c)
+{
+	for (int j = 0; j < c->np; j++)
+		if (sh_meas_law_param(c->pname[j]) < 0)
+			return 0;
+	for (int j = 0; j < c->nsig; j++)
+		if (!sh_meas_state_signal(&c->sig[j]))
+			return 0;
+	return c->s->model->nfric > 0 && strcmp(c->s->model->fric[0].law.name, "paper") == 0;
+}
 
 static int set_all(cal *c, const double *p)
 {
@@ -58,20 +76,10 @@ static int set_all(cal *c, const double *p)
 	return 0;
 }
 
-static int resid(void *ctx, const double *p, double *res, bl_err *e)
+/* Residuals from the simulated signals in c->sim; keeps the first and the
+ * best, reports progress. */
+static void fill_resid(cal *c, const double *p, double *res, double wall, const char *how)
 {
-	cal *c = ctx;
-	if (set_all(c, p))
-		return bl_fail(e, "%s", lfi_error_message(c->in));
-	bl_system *sys = bl_assemble(c->s->model, e);
-	if (!sys)
-		return -1;
-	bl_run_result rr;
-	int rc = sh_meas_simulate(sys, &c->o, c->t, c->n, c->sig, c->nsig, c->sim, c->in, &rr, e);
-	bl_system_free(sys);
-	c->runs++;
-	if (rc)
-		return -1;
 	double ss = 0;
 	const bl_record *d = c->r->rec;
 	for (int j = 0; j < c->nsig; j++)
@@ -88,11 +96,54 @@ static int resid(void *ctx, const double *p, double *res, bl_err *e)
 		memcpy(c->rbest, res, m * sizeof *res);
 	}
 	if (!c->quiet) {
-		fprintf(stderr, "calibrate: run %ld:", c->runs);
+		fprintf(stderr, "calibrate: run %ld%s:", c->runs, how);
 		for (int j = 0; j < c->np; j++)
 			fprintf(stderr, " %s = %.8g", c->pname[j], p[j]);
-		fprintf(stderr, ", rms %.6g (relative), %.3g s\n", sqrt(ss / m), rr.wall_s);
+		fprintf(stderr, ", rms %.6g (relative), %.3g s\n", sqrt(ss / m), wall);
 	}
+}
+
+static int resid(void *ctx, const double *p, double *res, bl_err *e)
+{
+	cal *c = ctx;
+	if (set_all(c, p))
+		return bl_fail(e, "%s", lfi_error_message(c->in));
+	bl_system *sys = bl_assemble(c->s->model, e);
+	if (!sys)
+		return -1;
+	bl_run_result rr;
+	int rc = sh_meas_simulate(sys, &c->o, c->t, c->n, c->sig, c->nsig, c->sim, c->in, &rr, e);
+	bl_system_free(sys);
+	c->runs++;
+	if (rc)
+		return -1;
+	fill_resid(c, p, res, rr.wall_s, "");
+	return 0;
+}
+
+/* Residuals and Jacobian from one run with CVODES forward sensitivities. */
+static int resid_jac(void *ctx, const double *p, double *res, double *J, bl_err *e)
+{
+	cal *c = ctx;
+	if (set_all(c, p))
+		return bl_fail(e, "%s", lfi_error_message(c->in));
+	bl_system *sys = bl_assemble(c->s->model, e);
+	if (!sys)
+		return -1;
+	bl_run_result rr;
+	int rc = sh_meas_simulate_sens(sys, &c->o, c->t, c->n, c->sig, c->nsig, c->np, c->lawpar, c->sim, c->dsim,
+				       &rr, e);
+	bl_system_free(sys);
+	c->runs++;
+	c->sens_runs++;
+	if (rc)
+		return -1;
+	fill_resid(c, p, res, rr.wall_s, " (with sensitivities)");
+	size_t m = (size_t)c->nsig * c->nw;
+	for (int k = 0; k < c->np; k++)
+		for (int j = 0; j < c->nsig; j++)
+			for (long i = 0; i < c->nw; i++)
+				J[j * c->nw + i + k * m] = c->dsim[((size_t)k * c->nsig + j) * c->n + c->i0 + i] / c->scale[j];
 	return 0;
 }
 
@@ -241,7 +292,9 @@ static void print_result(cal *c, const bl_fit_result *res, double wall)
 	}
 	printf("rel_rms_before_percent: %s\n", lfi_format_double(in, 100 * res->rms0, b1));
 	printf("rel_rms_after_percent: %s\n", lfi_format_double(in, 100 * res->rms, b1));
+	printf("jacobian: %s\n", c->jac_name);
 	printf("solver_runs: %ld\n", c->runs);
+	printf("sensitivity_runs: %ld\n", c->sens_runs);
 	printf("lm_info: %d\n", res->info);
 	printf("lm_status: %s\n", res->why);
 	printf("wall_s: %.3g\n", wall);
@@ -282,7 +335,26 @@ static lfi_status cal_run(cal *c, lfi_keys *k)
 		lfi_keys_error(c->in, k, "max_runs", "got %lld; must be 1 ... 100000", maxr);
 		return LFI_ERROR;
 	}
-	fo.central = jac == 0;
+	if (jac == 0)
+		jac = can_sens(c) ? 1 : 2;
+	if (jac == 1) {
+		if (!can_sens(c)) {
+			lfi_keys_error(c->in, k, "jacobian", "cvodes needs parameters of the friction law (31) only (fs fd d cr) "
+				       "and state signals (v, psi, phi and their velocities); use jacobian=central");
+			return LFI_ERROR;
+		}
+		c->lawpar = malloc((size_t)c->np * sizeof *c->lawpar);
+		c->dsim = malloc((size_t)c->np * c->nsig * c->n * sizeof *c->dsim);
+		if (!c->lawpar || !c->dsim) {
+			lfi_error(c->in, "out of memory");
+			return LFI_ERROR;
+		}
+		for (int j = 0; j < c->np; j++)
+			c->lawpar[j] = sh_meas_law_param(c->pname[j]);
+		fo.jac = resid_jac;
+	}
+	c->jac_name = jac == 1 ? "cvodes" : jac == 2 ? "central" : "forward";
+	fo.central = jac != 3;
 	fo.max_evals = (int)maxr;
 	c->ssbest = INFINITY;
 	bl_fit_result res;
@@ -337,6 +409,7 @@ out:
 	bl_system_free(sys);
 	if (c.pname)
 		lfi_list_free(c.pname, c.np);
+	free(c.lawpar), free(c.dsim);
 	free(c.par), free(c.p0), free(c.sig), free(c.scale), free(c.sim), free(c.r0), free(c.rbest);
 	lfi_keys_free(k);
 	return st;

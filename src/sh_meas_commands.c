@@ -67,7 +67,7 @@ static const sh_meas_cmd table[] = {
 	  KEYS("record", "run", "name", "from", "to", "windows", "decay_from", "fmax", "peaks", "level", "ftol",
 	       "spectrum", "out", "spectrum_out", "freq_out", "rtol", "atol", "method") },
 	{ "calibrate", sh_cmd_calibrate,
-	  "calibrate params=LIST ?record=NAME? ?bounds={NAME {LO HI} ...}? ?from=S? ?to=S? ?step=REL? ?jacobian=central|forward? ?max_runs=N? ?set=BOOL? ?rtol=R? ?atol=A? ?method=bdf|bs23? ?quiet=BOOL?",
+	  "calibrate params=LIST ?record=NAME? ?bounds={NAME {LO HI} ...}? ?from=S? ?to=S? ?jacobian=auto|cvodes|central|forward? ?step=REL? ?max_runs=N? ?set=BOOL? ?rtol=R? ?atol=A? ?method=bdf|bs23? ?quiet=BOOL?",
 	  "Fits the model parameters named in params= to a record (default the latest) by least "
 	  "squares over [from, to] (default the whole record), with Levenberg-Marquardt (MINPACK's "
 	  "lmder, C port). The parameters are fs fd d cr (the friction law (31) of every friction "
@@ -76,13 +76,16 @@ static const sh_meas_cmd table[] = {
 	  "ln p; bounds={fd {0.05 1}} keep a parameter inside (LO, HI) by a smooth logistic "
 	  "transform. Each evaluation runs the model from rest at the record's times; the residual "
 	  "of each mapped signal is divided by its RMS in the window, so signals of different units "
-	  "weigh alike. The Jacobian is by finite differences of whole simulations (central by "
-	  "default, forward with jacobian=forward), step= relative to the parameter (default 0.01); "
-	  "the CVODES sensitivity Jacobian is not done yet.\n\n"
+	  "weigh alike. The Jacobian comes from CVODES forward sensitivities (one run with the "
+	  "variational equations gives the residual and every column; jacobian=cvodes, the default "
+	  "when all parameters belong to the friction law (31) and the signals are states such as "
+	  "v2), or from finite differences of whole simulations (jacobian=central, the default "
+	  "otherwise, or forward), step= relative to the parameter (default 0.01).\n\n"
 	  "It prints, as name: value lines, each parameter's start, fitted value, standard error "
 	  "(from s^2 (J^T J)^-1 of the last Jacobian, s^2 the residual variance) and relative "
 	  "standard error; the RMS error of each signal before and after; the relative RMS of all; "
-	  "the number of solver runs, MINPACK's info and its meaning, the wall time; then the "
+	  "the Jacobian used, the number of solver runs (and of those with sensitivities), MINPACK's "
+	  "info and its meaning, the wall time; then the "
 	  "correlation matrix as a table. The fitted values stay in the model unless set=no; on "
 	  "failure the model keeps its parameters. Progress goes to standard error unless "
 	  "quiet=yes. Returns a list NAME VALUE ...\n\n"
@@ -90,20 +93,22 @@ static const sh_meas_cmd table[] = {
 	  KEYS("params", "record", "bounds", "from", "to", "step", "jacobian", "max_runs", "set", "rtol", "atol",
 	       "method", "quiet") },
 	{ "sensitivity", sh_cmd_sensitivity,
-	  "sensitivity ?params=LIST? ?record=NAME? ?signals=LIST? ?duration=S? ?dt=S? ?step=H? ?name=NAME? ?out=-|PATH? ?rtol=R? ?atol=A? ?method=bdf|bs23?",
+	  "sensitivity ?params=LIST? ?record=NAME? ?signals=LIST? ?duration=S? ?dt=S? ?by=auto|cvodes|fd? ?step=H? ?name=NAME? ?out=-|PATH? ?rtol=R? ?atol=A? ?method=bdf|bs23?",
 	  "Computes how each signal responds to each parameter (default the four friction "
 	  "parameters fs fd d cr; the names of calibrate) over time, as p dy/dp, the change of the "
 	  "signal per relative change of the parameter, in the signal's unit. With record= it uses "
 	  "the record's times and mapped signals, otherwise signals= (default v of each shroud) "
-	  "every dt (default 1e-4 s) over duration (default 1 s), from rest. The derivative is by "
-	  "central differences of two simulations per parameter at p e^h and p e^-h, h = step "
-	  "(default 0.01); CVODES forward sensitivities are not done yet. Prints sens_rms and "
+	  "every dt (default 1e-4 s) over duration (default 1 s), from rest. The derivative comes "
+	  "from CVODES forward sensitivities, one run for all parameters (by=cvodes, the default for "
+	  "the parameters of law (31) and state signals such as v2), or from central differences of "
+	  "two simulations per parameter at p e^h and p e^-h (by=fd), h = step (default 0.01). "
+	  "Prints sens_rms and "
 	  "sens_peak of each signal and parameter as name: value lines, keeps the curves as the "
 	  "run NAME (default sens) with signals dSIG_dPARAM for plot and table, writes them with "
 	  "out=, and returns NAME. The model keeps its parameters.\n\n"
 	  "  sensitivity duration=0.3 signals=v2\n"
 	  "  plot run=sens signals={dv2_dfd dv2_dcr}",
-	  KEYS("params", "record", "signals", "duration", "dt", "step", "name", "out", "rtol", "atol", "method") },
+	  KEYS("params", "record", "signals", "duration", "dt", "by", "step", "name", "out", "rtol", "atol", "method") },
 	{ NULL, NULL, NULL, NULL, NULL }
 };
 

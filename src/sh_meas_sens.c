@@ -2,11 +2,13 @@
  * parameter over time, as the logarithmic derivative
  *   S(t) = p dy/dp = dy / d ln p ~ (y(p e^h) - y(p e^-h)) / (2 h),
  * in the unit of y (the change of y per relative change of p, so that
- * parameters of different units compare). Central finite differences of
- * two whole simulations per parameter, NOT CVODES forward sensitivities:
- * the step h must be large against the integration error (rtol) and small
- * against the curvature; h = 0.01 with rtol 1e-6 suits the paper's
- * friction parameters. Keeps the result as a run for plot and table. */
+ * parameters of different units compare). By CVODES forward sensitivities
+ * (bl_sens, one run for all parameters) for the parameters of the friction
+ * law (31) and state signals; otherwise (or by=fd) by central differences
+ * of two whole simulations per parameter, whose step h must be large
+ * against the integration error (rtol) and small against the curvature
+ * (h = 0.01 with rtol 1e-6 suits the paper's friction parameters). Keeps
+ * the result as a run for plot and table. */
 #include "sh_meas.h"
 
 #include <math.h>
@@ -19,7 +21,8 @@ static const lfi_keyspec sens_keys[] = {
 	{ "signals", LFI_KEY_STRING, 0, NULL, "signals (without record=; default v of each shroud)" },
 	{ "duration", LFI_KEY_DOUBLE, 0, NULL, "simulated time without record=, s (default 1)" },
 	{ "dt", LFI_KEY_DOUBLE, 0, NULL, "output interval without record=, s (default 1e-4)" },
-	{ "step", LFI_KEY_DOUBLE, 0, NULL, "relative step h (default 0.01)" },
+	{ "step", LFI_KEY_DOUBLE, 0, NULL, "relative step h of by=fd (default 0.01)" },
+	{ "by", LFI_KEY_ENUM, 0, "auto|cvodes|fd", "CVODES forward sensitivities or finite differences (default cvodes where possible)" },
 	{ "name", LFI_KEY_STRING, 0, NULL, "name of the run kept (default sens)" },
 	{ "out", LFI_KEY_STRING, 0, NULL, "table: - or a file (default none)" },
 	{ "rtol", LFI_KEY_DOUBLE, 0, NULL, "relative tolerance (default 1e-6)" },
@@ -124,6 +127,46 @@ static lfi_status sens_sim(sens *c, int q, double v, double *y)
 		return LFI_ERROR;
 	}
 	return LFI_OK;
+}
+
+/* All parameters at once by CVODES forward sensitivities: p dy/dp. */
+static lfi_status sens_cvodes(sens *c)
+{
+	int *par = malloc((size_t)c->np * sizeof *par);
+	if (!par) {
+		lfi_error(c->in, "out of memory");
+		return LFI_ERROR;
+	}
+	for (int q = 0; q < c->np; q++)
+		par[q] = sh_meas_law_param(c->pname[q]);
+	bl_err e = { "" };
+	bl_run_result rr;
+	int rc = sh_meas_simulate_sens(c->sys, &c->o, c->t, c->n, c->sig, c->nsig, c->np, par, c->yp, c->ym, &rr, &e);
+	free(par);
+	if (rc) {
+		lfi_error(c->in, "sensitivity: %s", e.msg);
+		return LFI_ERROR;
+	}
+	size_t col = (size_t)c->n;
+	for (int q = 0; q < c->np; q++) {
+		double p = c->sys->laws[0].p[sh_meas_law_param(c->pname[q])];
+		for (int j = 0; j < c->nsig; j++)
+			for (size_t i = 0; i < col; i++)
+				c->y[((size_t)j * c->np + q) * col + i] = p * c->ym[((size_t)q * c->nsig + j) * col + i];
+	}
+	fprintf(stderr, "sensitivity: CVODES forward sensitivities, one run, %ld steps, %.3g s\n", rr.stats.steps, rr.wall_s);
+	return LFI_OK;
+}
+
+static int can_cvodes(const sens *c)
+{
+	for (int q = 0; q < c->np; q++)
+		if (sh_meas_law_param(c->pname[q]) < 0)
+			return 0;
+	for (int j = 0; j < c->nsig; j++)
+		if (!sh_meas_state_signal(&c->sig[j]))
+			return 0;
+	return c->sys->nelements > 0 && strcmp(c->sys->laws[0].name, "paper") == 0;
 }
 
 static lfi_status sens_all(sens *c)
@@ -237,15 +280,25 @@ SH_MEAS_CMD(sh_cmd_sensitivity)
 		if (sh_meas_param_get(in, c.s->model, c.pname[q], &v, -1))
 			goto done;
 	}
-	size_t col = (size_t)c.n;
+	int by;
+	if (lfi_keys_enum(in, k, "by", 0, &by))
+		goto done;
+	if (by == 0)
+		by = can_cvodes(&c) ? 1 : 2;
+	if (by == 1 && !can_cvodes(&c)) {
+		lfi_keys_error(in, k, "by", "cvodes needs parameters of the friction law (31) (fs fd d cr) and state "
+			       "signals (v, psi, phi and their velocities); use by=fd");
+		goto done;
+	}
+	size_t col = (size_t)c.n, ns = by == 1 ? (size_t)c.np : 1;
 	c.y = malloc(col * c.nsig * c.np * sizeof *c.y);
 	c.yp = malloc(col * c.nsig * sizeof *c.yp);
-	c.ym = malloc(col * c.nsig * sizeof *c.ym);
+	c.ym = malloc(col * c.nsig * ns * sizeof *c.ym);
 	if (!c.y || !c.yp || !c.ym) {
 		lfi_error(in, "out of memory");
 		goto done;
 	}
-	if (sens_all(&c) || sens_keep(&c, name, out))
+	if ((by == 1 ? sens_cvodes(&c) : sens_all(&c)) || sens_keep(&c, name, out))
 		goto done;
 	lfi_set_result(in, name);
 	st = LFI_OK;

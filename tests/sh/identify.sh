@@ -64,15 +64,17 @@ if "$bin" "$tmp/cal.bsh" >"$tmp/cal.out" 2>"$tmp/cal.err"; then
 	check calibrate-rms-gain "$(fig "$o" rms_before_v2_m) > 10 * $(fig "$o" rms_after_v2_m)"
 	check calibrate-runs "$(fig "$o" solver_runs) <= 30"
 	check calibrate-corr "\"$(grep '^fd ' "$o")\" == \"fd 1.0000\""
+	check calibrate-cvodes-jacobian "\"$(fig "$o" jacobian)\" == \"cvodes\" && $(fig "$o" sensitivity_runs) >= 2"
 else
 	fail calibrate "exit status $?: $(tail -n 3 "$tmp/cal.err" | tr '\n' '|')"
 fi
 
-# Fit on [0, 0.2] s, judge on (0.2, 0.4] s: the gain holds on unseen data.
+# Fit on [0, 0.2] s, judge on (0.2, 0.4] s: the gain holds on unseen data
+# (with the finite-difference Jacobian, the other path).
 cat "$tmp/rig.bsh" >"$tmp/val.bsh"
 cat >>"$tmp/val.bsh" <<'BSH'
 set before [compare from=0.2 spectrum=no]
-calibrate params=fd to=0.2 quiet=yes
+calibrate params=fd to=0.2 quiet=yes jacobian=central
 set after [compare from=0.2 spectrum=no]
 puts "holdout_before_m: $before"
 puts "holdout_after_m: $after"
@@ -104,6 +106,7 @@ friction-element pull=10
 excite harmonic amplitude=15 frequency=131.65 phase_deg=180
 sensitivity duration=0.05 signals=v2
 table run=sens from=0.05
+sensitivity duration=0.05 signals=v2 by=fd name=sensfd
 BSH
 if "$bin" "$tmp/sens.bsh" >"$tmp/sens.out" 2>"$tmp/sens.err"; then
 	o=$tmp/sens.out
@@ -111,6 +114,12 @@ if "$bin" "$tmp/sens.bsh" >"$tmp/sens.out" 2>"$tmp/sens.err"; then
 	check sens-fs "$(fig "$o" sens_rms_v2_fs_m) > 0"
 	check sens-cr-small "$(fig "$o" sens_rms_v2_cr_m) < 0.1 * $(fig "$o" sens_rms_v2_fd_m)"
 	check sens-table "\"$(grep '^# t' "$o")\" == \"# t/s dv2_dfs/m dv2_dfd/m dv2_dd/m dv2_dcr/m\""
+	# CVODES (first lines) against differences of whole runs (second set)
+	for p in fs fd d; do
+		a=$(awk -v n="sens_rms_v2_${p}_m:" '$1 == n { print $2; exit }' "$o")
+		b=$(awk -v n="sens_rms_v2_${p}_m:" '$1 == n { v = $2 } END { print v }' "$o")
+		check "sens-cvodes-vs-fd-$p" "($a - $b)^2 < (0.01 * $b)^2"
+	done
 else
 	fail sens "exit status $?: $(tail -n 3 "$tmp/sens.err" | tr '\n' '|')"
 fi
