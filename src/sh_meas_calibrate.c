@@ -173,8 +173,12 @@ static lfi_status cal_params(cal *c, lfi_keys *k)
 				lfi_keys_error(c->in, k, "params", "parameter %s named twice", c->pname[j]);
 				return LFI_ERROR;
 			}
-		if (sh_meas_param_get(c->in, c->s->model, c->pname[j], &c->p0[j], -1))
+		if (sh_meas_param_get(c->in, c->s->model, c->pname[j], &c->p0[j], -1)) {
+			char msg[600];
+			snprintf(msg, sizeof msg, "%s", lfi_error_message(c->in));
+			lfi_keys_error(c->in, k, "params", "%s", msg);
 			return LFI_ERROR;
+		}
 		c->par[j] = (bl_fit_param){ c->p0[j], -INFINITY, INFINITY };
 	}
 	if (!bl)

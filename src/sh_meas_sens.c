@@ -277,8 +277,12 @@ SH_MEAS_CMD(sh_cmd_sensitivity)
 	}
 	for (int q = 0; q < c.np; q++) {
 		double v;
-		if (sh_meas_param_get(in, c.s->model, c.pname[q], &v, -1))
+		if (sh_meas_param_get(in, c.s->model, c.pname[q], &v, -1)) {
+			char msg[600];
+			snprintf(msg, sizeof msg, "%s", lfi_error_message(in));
+			lfi_keys_error(in, k, "params", "%s", msg);
 			goto done;
+		}
 	}
 	int by;
 	if (lfi_keys_enum(in, k, "by", 0, &by))
