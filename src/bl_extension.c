@@ -11,7 +11,16 @@
  *   20 kHz by default: 150 f1 and 20 f2 of the reference blade, far above
  *   the band of interest, while the mass it adds (stuck: to m_e, slipping:
  *   to the shroud) is k_t / ((2 pi f_p)^2 m_e) = 6e-4 of m_e at k_t = 1e5
- *   N/m. Results converge as O(m_p) (test_bl_extension).
+ *   N/m. With a law that does not fall (d = 0, tanh, Coulomb) results
+ *   converge as O(m_p) (test_bl_extension: v2 differences 2.4e-3, 7.3e-4,
+ *   1.0e-4 of the peak for f_p 5 -> 10 -> 20 -> 40 kHz). With the falling
+ *   branch of (31) (d > 0) the slider mode has the negative damping
+ *   N d (f_s - f_d) e^{-d|c|} in gross slip and grows at that over 2 m_p:
+ *   the slider chatters and its slip velocity grows as m_p -> 0 (the
+ *   displacements still settle), so m_p is a finite choice there, not a
+ *   limit; f_p is a parameter for that reason.
+ *   k_t -> infinity gives the base model once k_t >> c_v omega, c_v =
+ *   N F_r / c_r the micro-slip damping of (31) (~3e6 N/m in task 1).
  * detuning-mass: dm added to m_s of one blade (or all), a point mass at the
  *   shroud centre (M and the centrifugal force; alpha, beta unchanged).
  * quadratic-damping: c_q on the shroud v of one blade (or all): the drag
@@ -36,7 +45,7 @@ double bl_extension_slider_mass(double kt, double fp)
 static int pick(int sel, int n, int *lo, int *hi, const char *what, bl_err *e)
 {
 	if (sel < 0 || sel > n)
-		return bl_fail(e, "%s %d: the model has %s 1 ... %d (or 0: all)", what, sel, what, n);
+		return bl_fail(e, "%s %d: the model has %ss 1 ... %d (0: all)", what, sel, what, n);
 	*lo = sel ? sel - 1 : 0;
 	*hi = sel ? sel : n;
 	return 0;
