@@ -17,12 +17,14 @@
  *   test_quadratic); the energy balance closes.
  * sensor-offset: vsB = vB + e phiB exactly at every sample.
  * Every extension at its off value gives the base model exactly.
+ * The commands extension and extensions set, keep, refuse and remove.
  */
 #include "tlib.h"
 #include "bl_extension.h"
 #include "bl_friction.h"
 #include "bl_integrate.h"
 #include "sh_bl.h"
+#include "sh_commands.h"
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -610,8 +612,45 @@ static void test_sensor(void)
 	lfi_free(in);
 }
 
+/* ---- the commands: extension, extensions ---- */
+static int ev(lfi_interp *in, const char *script)
+{
+	return lfi_eval(in, script, strlen(script), "test", 1);
+}
+
+static void test_commands(void)
+{
+	lfi_interp *in = lfi_new();
+	if (!in || sh_register_commands(in))
+		return (void)tlib_check(0, "commands: register", "failed");
+	sh_session *s = sh_bl_session(in);
+	int rc = ev(in, "reference; extension contact-stiffness kt=2e5");
+	CHECK(rc == LFI_OK && !strcmp(lfi_result(in), "kt 200000.0 fp 20000.0 element 0") && s->model->fric[0].kt == 2e5 &&
+	      fabs(s->model->fric[0].mp - bl_extension_slider_mass(2e5, 2e4)) < 1e-18,
+	      "extension contact-stiffness kt=2e5: in the model, m_p from f_p, values returned");
+	rc = ev(in, "extension contact-stiffness element=1");
+	CHECK(rc == LFI_OK && s->model->fric[0].kt == 2e5, "extension: keys not given keep the model's values");
+	rc = ev(in, "extension detuning-mass dm=0.01 blade=2; extension quadratic-damping cq=0.5");
+	CHECK(rc == LFI_OK && s->model->blades[1].dm == 0.01 && s->model->blades[0].dm == 0 &&
+	      s->model->blades[0].cq == 0.5 && s->model->blades[1].cq == 0.5, "extension detuning-mass, quadratic-damping");
+	rc = ev(in, "extension detuning-mass dm=-1");
+	CHECK(rc == LFI_ERROR && strstr(lfi_error_report(in), "-0.23197") && s->model->blades[1].dm == 0.01,
+	      "extension: a refused value names the bound and keeps the model");
+	rc = ev(in, "extension contact-stiffness off");
+	CHECK(rc == LFI_OK && s->model->fric[0].kt == 0 && s->model->blades[1].dm == 0.01, "extension NAME off: that one only");
+	rc = ev(in, "extension none");
+	CHECK(rc == LFI_OK && s->model->blades[1].dm == 0 && s->model->blades[0].cq == 0, "extension none: all off");
+	rc = ev(in, "extension nonsense");
+	CHECK(rc == LFI_ERROR && strstr(lfi_error_report(in), "contact-stiffness, detuning-mass"),
+	      "extension: an unknown name lists the catalogue");
+	rc = ev(in, "extensions");   /* its listing goes to stdout, among the checks */
+	CHECK(rc == LFI_OK && strstr(lfi_result(in), "sensor-offset friction-parameters"), "extensions: returns the names");
+	lfi_free(in);
+}
+
 int main(void)
 {
+	test_commands();
 	test_off_is_base();
 	test_refused();
 	test_sensor();
