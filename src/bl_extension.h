@@ -34,7 +34,8 @@ typedef struct bl_ext_param {
 			       `extension NAME` without the key */
 	double off;         /* the value that is the base model (0) */
 	double lo, hi;      /* allowed range, inclusive */
-	int positive;       /* 1: must be > 0 (a fit may use log p) */
+	int positive;       /* 1: > 0 when on, or exactly off (a fit may use
+			       log p) */
 	int integer;        /* 1: a whole number (a blade or element number) */
 	int fit;            /* 1: a physical parameter a diagnose fits; 0: a
 			       setting it keeps (which blade, slider frequency) */
@@ -52,8 +53,10 @@ typedef struct bl_extension {
 	 * the ranges by bl_extension_apply); -1 with e if m cannot take them
 	 * (no friction element, no such blade), m unchanged then. */
 	int (*apply)(bl_model *m, const double *p, bl_err *e);
-	/* The values now in m (p[np]); settings that m does not record (the
-	 * blade of a detuning applied to one blade) read as their default. */
+	/* The values now in m (p[np]), read from the first blade or element
+	 * that has the effect; a blade or element setting reads as that one
+	 * (detuning-mass) or 0 (all), and everything as its default or off
+	 * when the extension is not active. */
 	void (*get)(const bl_model *m, double *p);
 	/* 1 if m differs from the base model in this extension. */
 	int (*active)(const bl_model *m);
