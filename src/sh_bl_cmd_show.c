@@ -133,11 +133,14 @@ SH_BL_CMD(sh_cmd_signals)
 		printf("v%d m shroud displacement of blade %d\n", b + 1, b + 1);
 		printf("psi%d rad shroud slope of blade %d\n", b + 1, b + 1);
 		printf("phi%d rad shroud twist of blade %d\n", b + 1, b + 1);
+		printf("vs%d m displacement the sensor sees on blade %d (v + e phi, sensor-offset)\n", b + 1, b + 1);
 		printf("force%d N excitation force on blade %d\n", b + 1, b + 1);
 	}
 	for (int c = 0; c < sys->ncontacts; c++) {
 		const bl_contact *ct = &sys->contacts[c];
 		int k = ct->element + 1;
+		if (ct->element < 0)
+			continue;   /* drag of quadratic-damping, not a friction contact */
 		printf("slip%c%d m/s slip velocity at contact %c of friction element %d\n", ct->side, k, ct->side, k);
 		printf("ft%c%d N friction force at contact %c of friction element %d\n", ct->side, k, ct->side, k);
 		printf("n%c%d N normal force at contact %c of friction element %d\n", ct->side, k, ct->side, k);

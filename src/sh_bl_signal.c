@@ -150,8 +150,8 @@ int sh_signal_parse(lfi_interp *in, const bl_system *sys, const char *name, sh_s
 	if (r < 0)
 		return -1;
 	if (r == 0) {
-		lfi_error_at_arg(in, argi, "unknown signal '%s': expected vB psiB phiB (shroud of blade B), vB_N (node N), "
-				 "vdotB ..., veK, slipAK slipBK ftAK ftBK nAK nBK (friction element K), forceB, "
+		lfi_error_at_arg(in, argi, "unknown signal '%s': expected vB psiB phiB (shroud of blade B), vsB (its sensor), "
+				 "vB_N (node N), vdotB ..., veK, slipAK slipBK ftAK ftBK nAK nBK (friction element K), forceB, "
 				 "or ekin epot work visc fric balance", name);
 		return -1;
 	}
