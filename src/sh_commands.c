@@ -7,6 +7,7 @@
 #include "sh_bl.h"
 #include "sh_meas.h"
 #include "sh_ext.h"
+#include "sh_diag.h"
 
 #include <stddef.h>
 
@@ -64,6 +65,7 @@ static int (*const sh_modules[])(lfi_interp *in) = {
 	sh_bl_register,
 	sh_meas_register,
 	sh_ext_register,
+	sh_diag_register,
 	NULL
 };
 

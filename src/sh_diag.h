@@ -1,0 +1,80 @@
+/* sh_diag.h: diagnose and extend (issue 5): which physical effect of the
+ * extension catalogue (bl_extension.h), if any, explains what the base
+ * model misses in a record, and adding it to the model. The statistics and
+ * the decision rule are in the core (bl_diag.h); here the fits
+ * (sh_diag_fit.c), the model copy (sh_diag_model.c), the residual's
+ * features in words (sh_diag_words.c) and the commands (sh_diag_cmd.c). */
+#ifndef SH_DIAG_H
+#define SH_DIAG_H
+
+#include "sh_meas.h"
+#include "bl_extension.h"
+#include "bl_fit.h"
+
+/* Registers diagnose and extend (after sh_bl_register and sh_meas_register). */
+int sh_diag_register(lfi_interp *in);
+
+/* A deep copy of a model (blades' arrays, friction elements, excitation
+ * table); NULL if out of memory. */
+bl_model *sh_diag_model_copy(const bl_model *m);
+
+/* One fit: base parameters (calibration names of sh_meas_param_set) and,
+ * with an extension x, its fitted parameters, on a copy of the model. */
+typedef struct sh_dg {
+	lfi_interp *in;
+	const sh_meas_rec *r;
+	bl_model *m;                /* working copy (owned) */
+	const bl_extension *x;      /* NULL: the base model */
+	double xp[BL_EXT_MAXP];     /* the extension's values (settings kept) */
+	int nb;                     /* base parameters, first in the vector */
+	char **bname;
+	int nx, xi[BL_EXT_MAXP];    /* fitted extension parameters: indices */
+	int np;                     /* nb + nx */
+	bl_fit_param par[32];
+	int nsig;
+	sh_signal *sig;             /* parsed against the full system */
+	const double *t;
+	long ntot;                  /* samples in the record */
+	long i0, nw;                /* fit window */
+	long h0, hn;                /* held-out window */
+	double *scale;              /* RMS of each signal in the fit window */
+	double *sim, *dsim;         /* nsig x ntot; np x nsig x ntot */
+	int lawpar[32];
+	int sens;                   /* 1: CVODES sensitivities for the base */
+	int reduce;                 /* Craig-Bampton modes per blade, -1: none */
+	bl_run_opts o;
+	double step;                /* relative finite-difference step */
+	long runs, sens_runs;
+	int unobservable;           /* an extension column was exactly zero */
+	double cache_p[32];         /* parameters of the last base run ... */
+	int cached;                 /* 1: its residual in rcache (and, with
+				       sensitivities, c->dsim) */
+	double *rcache;
+	int quiet;
+	const char *label;          /* progress prefix */
+} sh_dg;
+
+/* Sets the parameters p[np] in c->m (base names, then the extension). */
+int sh_dg_set(sh_dg *c, const double *p, bl_err *e);
+/* Simulates c->m from rest at the first n record times into c->sim (and
+ * c->dsim with sensitivities if dy). */
+int sh_dg_simulate(sh_dg *c, long n, int dy, bl_err *e);
+/* Start of each positive extension parameter: the best of its default
+ * times 0.01, 0.1, 1, 10, 100 (within its range), one run each, the others
+ * at their starts (a default far from the record's value leaves
+ * Levenberg-Marquardt in a flat or distant valley). */
+int sh_dg_scan(sh_dg *c, bl_err *e);
+/* Fits c->par (values updated); res as bl_fit_lm's. */
+int sh_dg_fit(sh_dg *c, int max_runs, bl_fit_result *res, bl_err *e);
+/* At c->par: one run over the whole record; relative RMS on the fit window
+ * and on the held-out one, RSS on the fit window, and the noise of each
+ * signal's residual (bl_noise_sigma, signal units) into noise[nsig]. */
+int sh_dg_eval(sh_dg *c, double *rms_fit, double *rms_hold, double *rss, double *noise, bl_err *e);
+
+/* The base model's miss in words (decay law, beating, frequency, missing
+ * spectral peaks) for one signal, the record rec and the simulation sim at
+ * the n times t, envelopes over [from, to]. */
+void sh_diag_words(const double *t, const double *rec, const double *sim, long n, double from, double to,
+		   char *buf, size_t len);
+
+#endif

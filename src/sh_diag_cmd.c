@@ -1,0 +1,739 @@
+/* sh_diag_cmd.c: the commands diagnose and extend (help texts below).
+ * diagnose fits the base model and, on copies of it, each candidate of the
+ * extension catalogue with the base parameters (sh_diag_fit.c), scores
+ * them on the fit window (BIC, F-test against the base) and on held-out
+ * data, and applies the rule of bl_diag.h. The fitted values of the last
+ * diagnose are kept for extend, which adds one to the session's model. */
+#include "sh_diag.h"
+#include "bl_diag.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#define DG_MAXC 16
+
+typedef struct dg_cand {
+	char name[SH_NAME_MAX];
+	const bl_extension *x;      /* NULL: base model (also the core entry) */
+	int np;
+	char pname[32][16];
+	double val[32], se[32];
+	double xp[BL_EXT_MAXP];     /* the extension's values at the fit */
+	bl_diag_score sc;
+	double rms_fit;
+	char status[200];           /* "fitted" or why not */
+	long runs;
+	double wall;
+} dg_cand;
+
+typedef struct sh_diag_state {
+	int refs;
+	int nc;                     /* candidates of the last diagnose (0: none) */
+	dg_cand c[DG_MAXC];
+} sh_diag_state;
+
+static void state_free(void *p)
+{
+	sh_diag_state *s = p;
+	if (s && --s->refs == 0)
+		free(s);
+}
+
+/* ---- diagnose ---- */
+
+static const lfi_keyspec dg_keys[] = {
+	{ "record", LFI_KEY_STRING, 0, NULL, "record name (default the latest)" },
+	{ "fit", LFI_KEY_STRING, 0, NULL, "fit window FROM:TO, s" },
+	{ "fit_from", LFI_KEY_DOUBLE, 0, NULL, "start of the fit window, s" },
+	{ "fit_to", LFI_KEY_DOUBLE, 0, NULL, "end of the fit window, s" },
+	{ "holdout", LFI_KEY_STRING, 0, NULL, "held-out window FROM:TO, s" },
+	{ "params", LFI_KEY_STRING, 0, NULL, "base parameters (default fd with law (31), else zeta)" },
+	{ "candidates", LFI_KEY_STRING, 0, NULL, "extensions to try (default the whole catalogue)" },
+	{ "reduce", LFI_KEY_INT, 0, NULL, "Craig-Bampton modes per blade for the runs" },
+	{ "rtol", LFI_KEY_DOUBLE, 0, NULL, "relative tolerance (default 1e-6)" },
+	{ "atol", LFI_KEY_DOUBLE, 0, NULL, "absolute tolerance (default 1e-10)" },
+	{ "method", LFI_KEY_ENUM, 0, "bdf|bs23", "integrator (default bdf)" },
+	{ "step", LFI_KEY_DOUBLE, 0, NULL, "relative finite-difference step (default 0.01)" },
+	{ "max_runs", LFI_KEY_INT, 0, NULL, "most residual evaluations per fit (default 30)" },
+	{ "quiet", LFI_KEY_BOOL, 0, NULL, "no progress on standard error" },
+	{ NULL, 0, 0, NULL, NULL }
+};
+
+typedef struct dg_ctx {
+	lfi_interp *in;
+	lfi_keys *k;
+	sh_session *s;
+	sh_meas_rec *r;
+	char **bname;
+	int nb;
+	const bl_extension *cx[DG_MAXC];
+	int ncx;
+	sh_dg proto;                /* shared: record, windows, signals, buffers, options */
+	long max_runs;
+	sh_diag_state *st;
+} dg_ctx;
+
+static double now(void)
+{
+	struct timespec ts;
+	clock_gettime(CLOCK_MONOTONIC, &ts);
+	return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+/* "A:B" into a and b. */
+static lfi_status range_key(dg_ctx *d, const char *key, double *a, double *b, int *given)
+{
+	const char *v;
+	*given = 0;
+	if (lfi_keys_string(d->in, d->k, key, NULL, &v))
+		return LFI_ERROR;
+	if (!v)
+		return LFI_OK;
+	char *end;
+	*a = strtod(v, &end);
+	if (end == v || *end != ':' || (*b = strtod(end + 1, &end), *end != '\0') || !(*a < *b)) {
+		lfi_keys_error(d->in, d->k, key, "expected FROM:TO in seconds with FROM < TO, got '%s'", v);
+		return LFI_ERROR;
+	}
+	*given = 1;
+	return LFI_OK;
+}
+
+static void window(const double *t, long n, double from, double to, long *i0, long *cnt)
+{
+	long i = 0;
+	while (i < n && t[i] < from)
+		i++;
+	long j = i;
+	while (j < n && t[j] <= to)
+		j++;
+	*i0 = i, *cnt = j - i;
+}
+
+/* fit=, fit_from=, fit_to=, holdout=: default the first half for the fit,
+ * the rest held out. */
+static lfi_status dg_windows(dg_ctx *d)
+{
+	sh_dg *c = &d->proto;
+	const bl_record *rec = d->r->rec;
+	const double *t = rec->col[rec->tcol];
+	double t0 = t[0], t1 = t[rec->n - 1], a = t0, b = 0.5 * (t0 + t1), ha = 0, hb = 0;
+	int g, hg;
+	if (range_key(d, "fit", &a, &b, &g) || lfi_keys_double(d->in, d->k, "fit_from", a, &a) ||
+	    lfi_keys_double(d->in, d->k, "fit_to", b, &b) || range_key(d, "holdout", &ha, &hb, &hg))
+		return LFI_ERROR;
+	c->t = t;
+	c->ntot = rec->n;
+	window(t, rec->n, a, b, &c->i0, &c->nw);
+	if (!hg) {
+		if (c->i0 + c->nw < rec->n)
+			ha = t[c->i0 + c->nw], hb = t1;
+		else
+			ha = t0, hb = c->i0 > 0 ? t[c->i0 - 1] : t0 - 1;
+	}
+	window(t, rec->n, ha, hb, &c->h0, &c->hn);
+	if (c->nw < 40) {
+		lfi_error(d->in, "record %s has %ld samples in the fit window [%g, %g] s: too few", d->r->name, c->nw, a, b);
+		return LFI_ERROR;
+	}
+	if (c->hn < 10) {
+		lfi_error(d->in, "record %s has %ld samples in the held-out window [%g, %g] s: too few (give holdout=FROM:TO)",
+			  d->r->name, c->hn, ha, hb);
+		return LFI_ERROR;
+	}
+	return LFI_OK;
+}
+
+/* params=: names checked against the model. */
+static lfi_status dg_params(dg_ctx *d)
+{
+	const char *list;
+	const bl_model *m = d->s->model;
+	const char *def = m->nfric > 0 && strcmp(m->fric[0].law.name, "paper") == 0 ? "fd" : "zeta";
+	if (lfi_keys_string(d->in, d->k, "params", def, &list))
+		return LFI_ERROR;
+	if ((d->nb = lfi_list_split(d->in, list, &d->bname)) < 0) {
+		d->nb = 0;
+		return LFI_ERROR;
+	}
+	if (d->nb < 1 || d->nb > 8) {
+		lfi_keys_error(d->in, d->k, "params", "expected 1 ... 8 of %s", sh_meas_param_names);
+		return LFI_ERROR;
+	}
+	for (int j = 0; j < d->nb; j++) {
+		double v;
+		for (int q = 0; q < j; q++)
+			if (strcmp(d->bname[q], d->bname[j]) == 0) {
+				lfi_keys_error(d->in, d->k, "params", "parameter %s named twice", d->bname[j]);
+				return LFI_ERROR;
+			}
+		if (sh_meas_param_get(d->in, m, d->bname[j], &v, -1)) {
+			char msg[600];
+			snprintf(msg, sizeof msg, "%s", lfi_error_message(d->in));
+			lfi_keys_error(d->in, d->k, "params", "%s", msg);
+			return LFI_ERROR;
+		}
+		if (!(v > 0)) {
+			lfi_keys_error(d->in, d->k, "params", "%s = %g in the model: a base parameter must be > 0 (it is fitted in ln p)",
+				       d->bname[j], v);
+			return LFI_ERROR;
+		}
+	}
+	return LFI_OK;
+}
+
+/* candidates=: names of the catalogue (default all). */
+static lfi_status dg_candidates(dg_ctx *d)
+{
+	const char *list;
+	if (lfi_keys_string(d->in, d->k, "candidates", NULL, &list))
+		return LFI_ERROR;
+	if (!list) {
+		for (int i = 0; i < bl_extension_count() && d->ncx < DG_MAXC - 1; i++)
+			d->cx[d->ncx++] = bl_extension_at(i);
+		return LFI_OK;
+	}
+	char **w;
+	int n = lfi_list_split(d->in, list, &w);
+	if (n < 0)
+		return LFI_ERROR;
+	lfi_status st = LFI_OK;
+	for (int i = 0; i < n && st == LFI_OK; i++) {
+		const bl_extension *x = bl_extension_find(w[i]);
+		if (!x) {
+			lfi_keys_error(d->in, d->k, "candidates", "unknown extension '%s' (see 'extensions')", w[i]);
+			st = LFI_ERROR;
+		} else if (d->ncx < DG_MAXC - 1) {
+			d->cx[d->ncx++] = x;
+		}
+	}
+	lfi_list_free(w, n);
+	return st;
+}
+
+/* Signals, scales, buffers, solver options. */
+static lfi_status dg_setup(dg_ctx *d)
+{
+	sh_dg *c = &d->proto;
+	long long red, mr;
+	if (sh_meas_solver_keys(d->in, d->k, &c->o) || lfi_keys_int(d->in, d->k, "reduce", -1, &red) ||
+	    lfi_keys_double(d->in, d->k, "step", 0.01, &c->step) || lfi_keys_int(d->in, d->k, "max_runs", 30, &mr) ||
+	    lfi_keys_bool(d->in, d->k, "quiet", 0, &c->quiet))
+		return LFI_ERROR;
+	if (lfi_keys_has(d->k, "reduce") && (red < 0 || red > 100000)) {
+		lfi_keys_error(d->in, d->k, "reduce", "got %lld; must be 0 (static condensation) ... 100000", red);
+		return LFI_ERROR;
+	}
+	if (!(c->step > 1e-8 && c->step < 0.5)) {
+		lfi_keys_error(d->in, d->k, "step", "got %g; must lie in (1e-8, 0.5)", c->step);
+		return LFI_ERROR;
+	}
+	if (mr < 2 || mr > 100000) {
+		lfi_keys_error(d->in, d->k, "max_runs", "got %lld; must be 2 ... 100000", mr);
+		return LFI_ERROR;
+	}
+	c->reduce = (int)red, d->max_runs = mr;
+	c->in = d->in, c->r = d->r, c->nsig = d->r->nmap;
+	if (c->nsig < 1 || c->nsig > 64) {
+		lfi_error(d->in, "record %s: %d mapped signals; diagnose compares 1 ... 64", d->r->name, c->nsig);
+		return LFI_ERROR;
+	}
+	c->sig = calloc((size_t)c->nsig, sizeof *c->sig);
+	c->scale = calloc((size_t)c->nsig, sizeof *c->scale);
+	c->sim = malloc((size_t)c->nsig * c->ntot * sizeof *c->sim);
+	c->dsim = malloc((size_t)(d->nb + 4) * c->nsig * c->ntot * sizeof *c->dsim);
+	if (!c->sig || !c->scale || !c->sim || !c->dsim) {
+		lfi_error(d->in, "out of memory");
+		return LFI_ERROR;
+	}
+	bl_system *sys = sh_assemble(d->in, d->s);
+	if (!sys)
+		return LFI_ERROR;
+	int rc = sh_meas_signals(d->in, sys, d->r, c->sig);
+	bl_system_free(sys);
+	if (rc)
+		return LFI_ERROR;
+	const bl_record *rec = d->r->rec;
+	for (int j = 0; j < c->nsig; j++) {
+		double sq = 0;
+		for (long i = c->i0; i < c->i0 + c->nw; i++)
+			sq += rec->col[d->r->col[j]][i] * rec->col[d->r->col[j]][i];
+		c->scale[j] = sqrt(sq / c->nw);
+		if (!(c->scale[j] > 0)) {
+			lfi_error(d->in, "record %s: column %s is zero in the fit window: nothing to fit", d->r->name,
+				  rec->name[d->r->col[j]]);
+			return LFI_ERROR;
+		}
+	}
+	return LFI_OK;
+}
+
+/* CVODES sensitivities apply to base parameters of law (31) and state signals. */
+static int can_sens(const sh_dg *c)
+{
+	for (int j = 0; j < c->nb; j++)
+		if (sh_meas_law_param(c->bname[j]) < 0)
+			return 0;
+	for (int j = 0; j < c->nsig; j++)
+		if (!sh_meas_state_signal(&c->sig[j]))
+			return 0;
+	for (int k = 0; k < c->m->nfric; k++)
+		if (strcmp(c->m->fric[k].law.name, "paper") != 0 || c->m->fric[k].kt > 0)
+			return 0;    /* Jenkins contacts: sensitivities not verified there */
+	return c->m->nfric > 0;
+}
+
+/* A fit named by cand: base parameters names[0..nb-1] (start base[]), and
+ * the extension x (NULL: none) from its values in the model or defaults;
+ * noise (may be NULL) gets the noise of each signal's residual. */
+static int dg_fit_one(dg_ctx *d, dg_cand *cand, char **names, int nb, const double *base, double *noise, bl_err *e)
+{
+	sh_dg c = d->proto;
+	double t0 = now();
+	c.m = sh_diag_model_copy(d->s->model);
+	if (!c.m)
+		return bl_fail(e, "out of memory");
+	c.bname = names, c.nb = nb, c.x = cand->x, c.label = cand->name, c.runs = c.sens_runs = 0;
+	for (int j = 0; j < nb; j++)
+		c.par[j] = (bl_fit_param){ base[j], -INFINITY, INFINITY };
+	c.np = nb, c.nx = 0;
+	int rc = 0;
+	if (c.x) {
+		if (c.x->active(c.m))
+			c.x->get(c.m, c.xp);
+		else
+			bl_extension_defaults(c.x, c.xp);
+		for (int k = 0; k < c.x->np; k++) {
+			const bl_ext_param *q = &c.x->param[k];
+			if (!q->fit)
+				continue;
+			c.xi[c.nx++] = k;
+			c.par[c.np++] = (bl_fit_param){ c.xp[k], q->positive ? 0 : q->lo, q->hi };
+		}
+		rc = bl_extension_apply(c.x, c.m, c.xp, e);
+	}
+	c.sens = can_sens(&c);
+	for (int j = 0; j < nb; j++)
+		c.lawpar[j] = sh_meas_law_param(names[j]);
+	if (!rc && c.x)
+		rc = sh_dg_scan(&c, e);
+	bl_fit_result res = { 0 };
+	double nbuf[64];
+	if (!noise)
+		noise = nbuf;
+	if (!rc)
+		rc = sh_dg_fit(&c, (int)d->max_runs, &res, e);
+	if (!rc)
+		rc = sh_dg_eval(&c, &cand->rms_fit, &cand->sc.rms_hold, &cand->sc.rss, noise, e);
+	cand->np = c.np, cand->sc.k = c.np, cand->sc.ok = !rc, cand->runs = c.runs;
+	for (int j = 0; j < c.np; j++) {
+		snprintf(cand->pname[j], sizeof cand->pname[j], "%s", j < nb ? names[j] : c.x->param[c.xi[j - nb]].name);
+		cand->val[j] = c.par[j].value;
+		cand->se[j] = res.se ? res.se[j] : NAN;
+	}
+	memcpy(cand->xp, c.xp, sizeof c.xp);
+	for (int j = 0; j < c.nx; j++)
+		cand->xp[c.xi[j]] = c.par[nb + j].value;
+	snprintf(cand->status, sizeof cand->status, "%s", rc ? (c.unobservable ? "not-observable" : "failed") : "fitted");
+	if (!rc && d->proto.quiet == 0)
+		fprintf(stderr, "diagnose: %s: %ld runs (%ld with sensitivities), %.3g s\n", cand->name, c.runs, c.sens_runs,
+			now() - t0);
+	cand->wall = now() - t0;
+	bl_fit_result_free(&res);
+	bl_model_free(c.m);
+	return rc;
+}
+
+/* The core entry (no new physics): the base parameters and those of its
+ * fitted ones not among them; 0 if it adds none. */
+static int core_names(dg_ctx *d, const bl_extension *x, char **names)
+{
+	int n = d->nb;
+	for (int j = 0; j < d->nb; j++)
+		names[j] = d->bname[j];
+	for (int k = 0; k < x->np && n < 16; k++) {
+		int in_base = 0;
+		for (int j = 0; j < d->nb; j++)
+			in_base |= strcmp(d->bname[j], x->param[k].name) == 0;
+		if (x->param[k].fit && !in_base)
+			names[n++] = (char *)x->param[k].name;
+	}
+	return n;
+}
+
+/* Fits the base and every candidate into d->st. */
+static lfi_status dg_fit_all(dg_ctx *d, double *noise, char *words, size_t wlen)
+{
+	bl_err e = { "" };
+	double base[32];
+	dg_cand *c = d->st->c;
+	for (int j = 0; j < d->nb; j++)
+		sh_meas_param_get(d->in, d->s->model, d->bname[j], &base[j], -1);
+	snprintf(c[0].name, sizeof c[0].name, "base");
+	c[0].x = NULL;
+	if (dg_fit_one(d, &c[0], d->bname, d->nb, base, noise, &e)) {
+		lfi_error(d->in, "diagnose: the base fit failed: %s", e.msg);
+		return LFI_ERROR;
+	}
+	const bl_record *rec = d->r->rec;
+	sh_diag_words(d->proto.t, rec->col[d->r->col[0]], d->proto.sim, d->proto.ntot, d->proto.t[0],
+		      d->proto.t[d->proto.ntot - 1], words, wlen);
+	for (int j = 0; j < d->nb; j++)
+		base[j] = c[0].val[j];
+	d->st->nc = 1;
+	for (int i = 0; i < d->ncx; i++) {
+		dg_cand *q = &c[d->st->nc];
+		memset(q, 0, sizeof *q);
+		snprintf(q->name, sizeof q->name, "%s", d->cx[i]->name);
+		char *names[32];
+		int nb = d->nb;
+		if (d->cx[i]->core) {
+			if ((nb = core_names(d, d->cx[i], names)) == d->nb)
+				continue;   /* all its parameters are in the base fit */
+			for (int j = d->nb; j < nb; j++)
+				sh_meas_param_get(d->in, d->s->model, names[j], &base[j], -1);
+			q->x = NULL;
+		} else {
+			for (int j = 0; j < nb; j++)
+				names[j] = d->bname[j];
+			q->x = d->cx[i];
+		}
+		d->st->nc++;
+		if (dg_fit_one(d, q, names, nb, base, NULL, &e)) {
+			if (lfi_interrupted(d->in)) {
+				d->st->nc = 0;
+				lfi_error(d->in, "diagnose: interrupted");
+				return LFI_ERROR;
+			}
+			if (!d->proto.quiet)
+				fprintf(stderr, "diagnose: %s: %s\n", q->name, e.msg);
+		}
+	}
+	return LFI_OK;
+}
+
+static void print_params(lfi_interp *in, const dg_cand *c)
+{
+	char v[32], s[32];
+	for (int j = 0; j < c->np; j++)
+		printf("%s%s=%s+-%s", j ? "," : "", c->pname[j], lfi_format_double(in, c->val[j], v),
+		       lfi_format_double(in, c->se[j], s));
+}
+
+/* The ranked table: by BIC, unfitted candidates last. */
+static void print_table(lfi_interp *in, const sh_diag_state *st)
+{
+	int ord[DG_MAXC];
+	for (int i = 0; i < st->nc; i++)
+		ord[i] = i;
+	for (int i = 1; i < st->nc; i++)
+		for (int j = i; j > 0; j--) {
+			const bl_diag_score *a = &st->c[ord[j - 1]].sc, *b = &st->c[ord[j]].sc;
+			int swap = (!a->ok && b->ok) || (a->ok && b->ok && b->bic < a->bic);
+			if (!swap)
+				break;
+			int t = ord[j];
+			ord[j] = ord[j - 1], ord[j - 1] = t;
+		}
+	printf("# rank candidate k params rms_fit/%% rms_holdout/%% bic dbic_vs_base F p significant status\n");
+	for (int i = 0; i < st->nc; i++) {
+		const dg_cand *c = &st->c[ord[i]];
+		printf("%d %s %d ", i + 1, c->name, c->sc.k);
+		print_params(in, c);
+		if (c->sc.ok)
+			printf(" %.5g %.5g %.8g %.4g %.5g %.3g %s %s\n", 100 * c->rms_fit, 100 * c->sc.rms_hold, c->sc.bic,
+			       c->sc.bic - st->c[0].sc.bic, c->sc.F, c->sc.p, ord[i] == 0 ? "-" : c->sc.significant ? "yes" : "no",
+			       c->status);
+		else
+			printf(" NaN NaN NaN NaN NaN NaN no %s\n", c->status);
+	}
+}
+
+/* name: value lines of the candidate named (cause or partial). */
+static void print_named(lfi_interp *in, const char *pre, const dg_cand *c, const dg_cand *base)
+{
+	char b[32];
+	printf("%s: %s\n", pre, c->name);
+	for (int j = 0; j < c->np; j++) {
+		printf("%s_%s: %s\n", pre, c->pname[j], lfi_format_double(in, c->val[j], b));
+		printf("%s_%s_se: %s\n", pre, c->pname[j], lfi_format_double(in, c->se[j], b));
+	}
+	printf("%s_rms_holdout_percent: %s\n", pre, lfi_format_double(in, 100 * c->sc.rms_hold, b));
+	printf("%s_holdout_gain_percent: %s\n", pre,
+	       lfi_format_double(in, 100 * (1 - c->sc.rms_hold / base->sc.rms_hold), b));
+	printf("%s_dbic: %s\n", pre, lfi_format_double(in, c->sc.bic - base->sc.bic, b));
+}
+
+static const char *dg_print(dg_ctx *d, double sigma, const double *noise, const char *words,
+			    const bl_diag_decision *dc, double wall)
+{
+	lfi_interp *in = d->in;
+	sh_diag_state *st = d->st;
+	const sh_dg *p = &d->proto;
+	char b[32], ub[32];
+	print_table(in, st);
+	printf("record: %s\n", d->r->name);
+	printf("fit_from_s: %s\n", lfi_format_double(in, p->t[p->i0], b));
+	printf("fit_to_s: %s\n", lfi_format_double(in, p->t[p->i0 + p->nw - 1], b));
+	printf("holdout_from_s: %s\n", lfi_format_double(in, p->t[p->h0], b));
+	printf("holdout_to_s: %s\n", lfi_format_double(in, p->t[p->h0 + p->hn - 1], b));
+	printf("samples_fit: %ld\n", p->nw * p->nsig);
+	printf("samples_holdout: %ld\n", p->hn * p->nsig);
+	printf("criterion: BIC = n ln(RSS/n) + k ln n\n");
+	printf("rule: F-test p < 0.01 against the base and held-out RMS <= 0.8 base; cause if its held-out RMS <= 1.2 noise\n");
+	for (int j = 0; j < p->nsig; j++)
+		printf("noise_%s_%s: %s\n", p->sig[j].name, sh_meas_unit_suffix(p->sig[j].unit, ub, sizeof ub),
+		       lfi_format_double(in, noise[j], b));
+	printf("noise_percent: %s\n", lfi_format_double(in, 100 * sigma, b));
+	printf("base_rms_fit_percent: %s\n", lfi_format_double(in, 100 * st->c[0].rms_fit, b));
+	printf("base_rms_holdout_percent: %s\n", lfi_format_double(in, 100 * st->c[0].sc.rms_hold, b));
+	printf("base_holdout_over_noise: %s\n", lfi_format_double(in, st->c[0].sc.rms_hold / sigma, b));
+	printf("residual_%s: %s\n", p->sig[0].name, words);
+	const char *cause = dc->verdict == BL_DIAG_NONE ? "none" : dc->verdict == BL_DIAG_CAUSE ? st->c[dc->best + 1].name
+											      : "unexplained";
+	if (dc->best >= 0)
+		print_named(in, dc->verdict == BL_DIAG_CAUSE ? "best" : "partial", &st->c[dc->best + 1], &st->c[0]);
+	if (dc->alternative >= 0)
+		printf("alternative: %s\n", st->c[dc->alternative + 1].name);
+	printf("confidence: %s\n", dc->high ? "high" : "low");
+	printf("wall_s: %.3g\n", wall);
+	printf("cause: %s\n", cause);
+	return cause;
+}
+
+static lfi_status dg_run(dg_ctx *d)
+{
+	double t0 = now(), noise[64];
+	char words[1024];
+	if (dg_fit_all(d, noise, words, sizeof words))
+		return LFI_ERROR;
+	const sh_dg *p = &d->proto;
+	double s2 = 0;
+	for (int j = 0; j < p->nsig; j++)
+		s2 += (noise[j] / p->scale[j]) * (noise[j] / p->scale[j]);
+	double sigma = sqrt(s2 / p->nsig);
+	bl_diag_rule rule;
+	bl_diag_rule_default(&rule);
+	bl_diag_score sc[DG_MAXC];
+	for (int i = 1; i < d->st->nc; i++)
+		sc[i - 1] = d->st->c[i].sc;
+	bl_diag_decision dc;
+	bl_diag_decide(&rule, p->nw * p->nsig, sigma, &d->st->c[0].sc, sc, d->st->nc - 1, &dc);
+	for (int i = 1; i < d->st->nc; i++)
+		d->st->c[i].sc = sc[i - 1];
+	lfi_set_result(d->in, dg_print(d, sigma, noise, words, &dc, now() - t0));
+	return LFI_OK;
+}
+
+static lfi_status sh_cmd_diagnose(lfi_interp *in, int argc, char **argv, void *client)
+{
+	dg_ctx d;
+	memset(&d, 0, sizeof d);
+	d.in = in;
+	d.st = client;
+	d.st->nc = 0;
+	if (!(d.k = lfi_keys_parse(in, argc, argv, 1, dg_keys, 0, 0)))
+		return LFI_ERROR;
+	lfi_status st = LFI_ERROR;
+	const lfi_cmddef *rd = lfi_lookup(in, "record");
+	sh_meas *m = rd && rd->fn == sh_cmd_record ? rd->client : NULL;
+	if (!m) {
+		lfi_error(in, "diagnose: the measured-data commands are not registered");
+		goto out;
+	}
+	if (!(d.s = sh_meas_session(in)) || !sh_need_model(in, d.s) || !(d.r = sh_meas_pick(in, m, d.k)) ||
+	    dg_windows(&d) || dg_params(&d) || dg_candidates(&d) || dg_setup(&d))
+		goto out;
+	st = dg_run(&d);
+out:
+	if (st != LFI_OK)
+		d.st->nc = 0;
+	if (d.bname)
+		lfi_list_free(d.bname, d.nb);
+	free(d.proto.sig), free(d.proto.scale), free(d.proto.sim), free(d.proto.dsim);
+	lfi_keys_free(d.k);
+	return st;
+}
+
+/* ---- extend ---- */
+
+/* The fitted values of x in the last diagnose, or NULL. */
+static const dg_cand *last_fit(const sh_diag_state *st, const bl_extension *x)
+{
+	for (int i = 1; i < st->nc; i++)
+		if (st->c[i].x == x && st->c[i].sc.ok)
+			return &st->c[i];
+	return NULL;
+}
+
+static lfi_status ext_apply(lfi_interp *in, sh_session *s, const bl_extension *x, const dg_cand *c, lfi_keys *k,
+			    int base)
+{
+	double p[BL_EXT_MAXP];
+	if (c)
+		memcpy(p, c->xp, sizeof p);
+	else
+		bl_extension_defaults(x, p);
+	for (int i = 0; i < x->np; i++)
+		if (lfi_keys_double(in, k, x->param[i].name, p[i], &p[i]))
+			return LFI_ERROR;
+	bl_model *keep = sh_diag_model_copy(s->model);
+	if (!keep) {
+		lfi_error(in, "out of memory");
+		return LFI_ERROR;
+	}
+	bl_err e = { "" };
+	lfi_status st = LFI_OK;
+	if (bl_extension_apply(x, s->model, p, &e)) {
+		lfi_error(in, "extend %s: %s", x->name, e.msg);
+		st = LFI_ERROR;
+	}
+	for (int j = 0; st == LFI_OK && base && c && j < c->np; j++) {
+		if (bl_extension_param(x, c->pname[j]) >= 0)
+			continue;
+		if (sh_meas_param_set(in, s->model, c->pname[j], c->val[j]))
+			st = LFI_ERROR;
+	}
+	if (st != LFI_OK) {
+		bl_model tmp = *s->model;   /* back as it was, same pointer */
+		*s->model = *keep;
+		*keep = tmp;
+		bl_model_free(keep);
+		return st;
+	}
+	bl_model_free(keep);
+	char buf[64 * BL_EXT_MAXP] = "", num[32];
+	printf("extended: %s\n", x->name);
+	for (int i = 0; i < x->np; i++) {
+		printf("%s: %s\n", x->param[i].name, lfi_format_double(in, p[i], num));
+		size_t l = strlen(buf);
+		snprintf(buf + l, sizeof buf - l, "%s%s %s", i ? " " : "", x->param[i].name, num);
+	}
+	for (int j = 0; base && c && j < c->np; j++)
+		if (bl_extension_param(x, c->pname[j]) < 0)
+			printf("%s: %s\n", c->pname[j], lfi_format_double(in, c->val[j], num));
+	printf("source: %s\n", c ? "diagnose" : "given values and defaults");
+	lfi_set_result(in, buf);
+	return LFI_OK;
+}
+
+static lfi_status sh_cmd_extend(lfi_interp *in, int argc, char **argv, void *client)
+{
+	sh_diag_state *st = client;
+	if (argc < 2) {
+		lfi_error(in, "wrong # args: should be \"extend NAME ?key=value ...? ?base=BOOL?\"");
+		return LFI_ERROR;
+	}
+	const bl_extension *x = bl_extension_find(argv[1]);
+	if (!x || x->core) {
+		lfi_error_at_arg(in, 1, "extend: '%s' is not an extension that adds physics (see 'extensions')", argv[1]);
+		return LFI_ERROR;
+	}
+	sh_session *s = sh_meas_session(in);
+	if (!s || !sh_need_model(in, s))
+		return LFI_ERROR;
+	lfi_keyspec ks[BL_EXT_MAXP + 2];
+	memset(ks, 0, sizeof ks);
+	for (int i = 0; i < x->np; i++)
+		ks[i] = (lfi_keyspec){ x->param[i].name, LFI_KEY_DOUBLE, 0, NULL, x->param[i].what };
+	ks[x->np] = (lfi_keyspec){ "base", LFI_KEY_BOOL, 0, NULL, "also set the base parameters fitted with it" };
+	lfi_keys *k = lfi_keys_parse(in, argc, argv, 2, ks, 0, 0);
+	if (!k)
+		return LFI_ERROR;
+	int base;
+	lfi_status rc = lfi_keys_bool(in, k, "base", 1, &base);
+	if (rc == LFI_OK)
+		rc = ext_apply(in, s, x, last_fit(st, x), k, base);
+	lfi_keys_free(k);
+	return rc;
+}
+
+/* ---- registration ---- */
+
+#define KEYS(...) ((const char *const[]){ __VA_ARGS__, NULL })
+
+static const lfi_cmddef diag_cmds[] = {
+	{ "diagnose", sh_cmd_diagnose, NULL, NULL,
+	  "diagnose ?record=NAME? ?fit=FROM:TO | fit_from=S fit_to=S? ?holdout=FROM:TO? ?params=LIST? "
+	  "?candidates=LIST? ?reduce=K? ?rtol=R? ?atol=A? ?method=bdf|bs23? ?step=REL? ?max_runs=N? ?quiet=BOOL?",
+	  "Finds which physical effect of the extension catalogue (see extensions), if any, explains what "
+	  "the current model misses in a record (default the latest). The model itself is not changed; "
+	  "extend adds the effect found.\n\n"
+	  "1. It calibrates the base model: the parameters of params= (names as for calibrate; default "
+	  "fd with the friction law (31), as the identification rig calibrates it, else zeta; with fs "
+	  "among them a fit that crosses f_s < f_d fails), fitted in ln p by least squares over the fit "
+	  "window (fit=FROM:TO, or fit_from= and fit_to=; default the first half of the record). "
+	  "2. For each candidate (candidates=, default the whole catalogue), on a copy of the model, it "
+	  "applies the extension from its defaults (its settings such as blade= keep their defaults) and "
+	  "fits its fitted parameters together with the base ones, within the catalogue's ranges "
+	  "(positive ones by a transform that is ln p near 0). friction-parameters fits the law (31) "
+	  "parameters not among params= (it is skipped if there are none). A parameter that does not "
+	  "change the compared signals (sensor-offset when the record maps v rather than vsB) makes the "
+	  "candidate not-observable. The Jacobian of the base parameters comes from CVODES forward "
+	  "sensitivities where they apply (law (31) parameters, state signals, no quadratic drag), the "
+	  "rest from forward differences of whole runs (step= relative; for a parameter that may be 0 "
+	  "relative to its default). reduce=K runs the Craig-Bampton reduction with K modes per blade "
+	  "(faster; its own model error counts as misfit), rtol=, atol=, method= as for calibrate. "
+	  "3. Each fit is scored by its RMS error (relative to the record's RMS in the fit window) on the "
+	  "fit window and on the held-out window (holdout=FROM:TO; default the rest of the record after "
+	  "the fit window, else before it), which no fit sees, and by the Bayesian information criterion "
+	  "BIC = n ln(RSS/n) + k ln n of its fit residual (n residuals, k fitted parameters). The noise "
+	  "level sigma is the deviation of the base fit's residual over the whole record, from its "
+	  "median second difference (the residual's high-frequency part).\n\n"
+	  "The rule. A candidate is significant if the F-test of its RSS reduction against the base "
+	  "rejects at 99 % (p < 0.01) AND its held-out RMS is at most 0.8 of the base's. "
+	  "cause: none if the base model's held-out RMS is within 1.2 sigma (it fits within the noise). "
+	  "Otherwise cause: NAME, the significant candidate of lowest BIC, if its held-out RMS is within "
+	  "1.2 sigma, with confidence high, or low when another significant candidate also reaches the "
+	  "noise with a BIC less than 10 above it (printed as alternative:). Otherwise cause: "
+	  "unexplained: no significant candidate, or the best one (printed as partial: with its values) "
+	  "leaves a held-out residual above the noise, confidence low.\n\n"
+	  "Output: a table ranked by BIC (rank, candidate, number of fitted parameters, the fitted "
+	  "parameters as NAME=VALUE+-SE, RMS on the fit and held-out windows in %, BIC, its difference "
+	  "from the base, F, p, significant, status), then name: value lines: the windows, the "
+	  "criterion, the rule, the noise of each signal and in %, the base model's RMS, the base "
+	  "model's miss in words (decay law, decay rate, frequency, beating, spectral peaks missing, "
+	  "from the comparison core of compare), the named (best:) or partial (partial:) candidate's "
+	  "values with standard errors and held-out gain, confidence, wall time, and last cause: NAME. "
+	  "Progress goes to standard error unless quiet=yes; Ctrl-C stops it (an error, the model "
+	  "unchanged). Returns the cause.\n\n"
+	  "  diagnose fit=0:0.2 holdout=0.2:0.4\n"
+	  "  diagnose params={fs fd d} candidates={contact-stiffness detuning-mass} reduce=6",
+	  KEYS("record", "fit", "fit_from", "fit_to", "holdout", "params", "candidates", "reduce", "rtol", "atol",
+	       "method", "step", "max_runs", "quiet") },
+	{ "extend", sh_cmd_extend, NULL, NULL,
+	  "extend NAME ?key=value ...? ?base=BOOL?",
+	  "Adds the extension NAME of the catalogue to the current model for good (as 'extension NAME' "
+	  "does), with the values the last diagnose fitted for it; keys given (its parameters, as for "
+	  "extension) override them, and without a diagnose fit of NAME the keys not given take their "
+	  "defaults. base=yes (default) also sets the base parameters fitted together with it, so the "
+	  "model is the one diagnose scored. Prints extended: NAME and the values set as name: value "
+	  "lines, and source: diagnose or given values and defaults; returns the extension's values as "
+	  "a list of key value pairs. 'extension NAME off' takes it out again.\n\n"
+	  "  diagnose fit=0:0.2\n"
+	  "  extend contact-stiffness",
+	  KEYS("kt", "fp", "element", "dm", "blade", "cq", "e", "base") },
+};
+
+int sh_diag_register(lfi_interp *in)
+{
+	sh_diag_state *st = calloc(1, sizeof *st);
+	if (!st)
+		return -1;
+	st->refs = 1;
+	int rc = 0;
+	for (size_t i = 0; i < sizeof diag_cmds / sizeof diag_cmds[0] && rc == 0; i++) {
+		lfi_cmddef d = diag_cmds[i];
+		d.client = st;
+		d.free_client = state_free;
+		st->refs++;
+		if (lfi_register(in, &d) != 0) {
+			st->refs--;
+			rc = -1;
+		}
+	}
+	state_free(st);
+	return rc;
+}
