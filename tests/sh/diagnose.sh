@@ -1,0 +1,120 @@
+#!/bin/sh
+# tests/sh/diagnose.sh: diagnose must find an effect hidden in a record
+# (issue 5). bladesh makes each record on the identification rig of
+# MODEL.md section 7 (n = 0, F_p = 10 N, 15 N at f1 on both blades in
+# opposite phase), shortened for test time: switch-off at 0.1 s, record to
+# 0.25 s at 5 kHz, with one extension switched on (or none, or an effect
+# outside the catalogue), and record adds Gaussian noise of 2 um (seed 7).
+# The diagnose run sees only the record file and the base model; every case
+# tries the same candidates (detuning-mass, quadratic-damping,
+# sensor-offset; contact-stiffness and friction-parameters are left out
+# for time), fits on [0, 0.15] s and judges on (0.15, 0.25] s, with the
+# Craig-Bampton reduction (4 modes per blade) and rtol 1e-4.
+#   detuning-mass dm = 3 g on blade 1        named, dm within 3 sigma
+#   quadratic-damping cq = 5 kg/m            named, cq within 3 sigma
+#   nothing                                  cause: none
+#   k_e = 2600 N/m instead of 2000 (outside the catalogue, k_e not fitted)
+#                                            cause: unexplained
+# and extend adds the fitted detuning to the model: the held-out RMS error
+# of compare drops to the noise.
+
+bin=$(pwd)/bladesh
+tmp=$(mktemp -d "${TMPDIR:-/tmp}/bladesh-diagnose.XXXXXX") || { echo "FAIL diagnose-tmpdir"; exit 1; }
+trap 'rm -rf "$tmp"' EXIT
+pass() { echo "PASS $1"; }
+fail() { echo "FAIL $1: $2"; }
+fig() { awk -v n="$2:" '$1 == n { print $2; exit }' "$1"; }
+check() {
+	if awk "BEGIN { exit !($2) }" </dev/null; then pass "$1"; else fail "$1" "$2"; fi
+}
+
+rig='reference blades=2
+friction-element pull=10
+excite harmonic amplitude=15 frequency=131.65 phase_deg=180 off=0.1'
+noise=2e-6
+
+# case NAME TRUTH: makes the record with TRUTH on, then a diagnose script
+# that knows nothing of it; runs both.
+case_run() {
+	printf '%s\n%s\nrun name=truth duration=0.25 dt=2e-4 record={v2} out=%s quiet=yes\n' \
+		"$rig" "$2" "$tmp/$1.dat" >"$tmp/$1.truth.bsh"
+	cat >"$tmp/$1.bsh" <<BSH
+$rig
+record rig file=$tmp/$1.dat noise=$noise seed=7
+diagnose fit=0:0.15 reduce=4 rtol=1e-4 quiet=yes candidates={detuning-mass quadratic-damping sensor-offset}
+$3
+BSH
+	"$bin" "$tmp/$1.truth.bsh" >/dev/null 2>"$tmp/$1.err" && "$bin" "$tmp/$1.bsh" >"$tmp/$1.out" 2>>"$tmp/$1.err"
+	echo $? >"$tmp/$1.rc"
+}
+
+cases() {
+	case_run dm "extension detuning-mass dm=0.003 blade=1" 'set before [compare from=0.15 spectrum=no]
+extend detuning-mass
+set after [compare from=0.15 spectrum=no]
+puts "heldout_before_m: $before"
+puts "heldout_after_m: $after"' &
+	case_run qd "extension quadratic-damping cq=5" &
+	wait
+	case_run none "" &
+	case_run ke "friction-element stiffness=2600" &
+	wait
+}
+cases
+
+ok() {
+	if [ "$(cat "$tmp/$1.rc")" = 0 ]; then return 0; fi
+	fail "diagnose-$1" "exit status $(cat "$tmp/$1.rc"): $(tail -n 3 "$tmp/$1.err" | tr '\n' '|')"
+	return 1
+}
+summary() {
+	echo "# diagnose $1: cause $(fig "$tmp/$1.out" cause), confidence $(fig "$tmp/$1.out" confidence)," \
+		"base held-out $(fig "$tmp/$1.out" base_holdout_over_noise) noise, $2, $(fig "$tmp/$1.out" wall_s) s" >&2
+}
+
+if ok dm; then
+	o=$tmp/dm.out
+	dm=$(fig "$o" best_dm) se=$(fig "$o" best_dm_se)
+	summary dm "dm = $dm +- $se (true 0.003)"
+	check diagnose-dm-named "\"$(fig "$o" cause)\" == \"detuning-mass\""
+	check diagnose-dm-confident "\"$(fig "$o" confidence)\" == \"high\""
+	check diagnose-dm-within-3se "($dm - 0.003)^2 <= 9 * $se^2 && $se > 0 && $se < 0.0003"
+	check diagnose-dm-table "$(grep -c '^[0-9]' "$o") == 4"
+	check diagnose-dm-header "\"$(head -n 1 "$o" | cut -d' ' -f1-4)\" == \"# rank candidate k\""
+	check extend-dm-heldout "$(fig "$o" heldout_after_m) < 1.3 * $noise && $(fig "$o" heldout_before_m) > 5 * $(fig "$o" heldout_after_m)"
+	grep -q '^extended: detuning-mass' "$o" && grep -q '^source: diagnose' "$o" && pass extend-dm-from-diagnose ||
+		fail extend-dm-from-diagnose "$(grep -A3 '^extended' "$o" | tr '\n' '|')"
+fi
+if ok qd; then
+	o=$tmp/qd.out
+	cq=$(fig "$o" best_cq) se=$(fig "$o" best_cq_se)
+	summary qd "cq = $cq +- $se (true 5)"
+	check diagnose-qd-named "\"$(fig "$o" cause)\" == \"quadratic-damping\""
+	check diagnose-qd-last-line "\"$(tail -n 1 "$o" | cut -d' ' -f1)\" == \"cause:\""
+	check diagnose-qd-within-3se "($cq - 5)^2 <= 9 * $se^2 && $se > 0 && $se < 1"
+fi
+if ok none; then
+	summary none "control"
+	check diagnose-control-none "\"$(fig "$tmp/none.out" cause)\" == \"none\""
+	check diagnose-control-at-noise "$(fig "$tmp/none.out" base_holdout_over_noise) <= 1.2"
+fi
+if ok ke; then
+	o=$tmp/ke.out
+	summary ke "k_e 2600 N/m, partial $(fig "$o" partial)"
+	check diagnose-outside-catalogue-unexplained "\"$(fig "$o" cause)\" == \"unexplained\""
+	check diagnose-outside-catalogue-above-noise "$(fig "$o" base_holdout_over_noise) > 1.5"
+fi
+
+# Errors: a bad window, an unknown candidate, extend of the core entry.
+printf '%s\nrecord rig file=%s\ndiagnose fit=0.2:0.1\n' "$rig" "$tmp/none.dat" >"$tmp/bad.bsh"
+"$bin" "$tmp/bad.bsh" >/dev/null 2>"$tmp/bad.err"
+if [ $? -ne 0 ] && grep -q "bad.bsh:5:10: .*expected FROM:TO" "$tmp/bad.err"; then pass diagnose-bad-window; else
+	fail diagnose-bad-window "$(tr '\n' '|' <"$tmp/bad.err")"; fi
+printf '%s\nrecord rig file=%s\ndiagnose candidates={mistuning}\n' "$rig" "$tmp/none.dat" >"$tmp/bad.bsh"
+"$bin" "$tmp/bad.bsh" >/dev/null 2>"$tmp/bad.err"
+if [ $? -ne 0 ] && grep -q "unknown extension 'mistuning'" "$tmp/bad.err"; then pass diagnose-bad-candidate; else
+	fail diagnose-bad-candidate "$(tr '\n' '|' <"$tmp/bad.err")"; fi
+printf '%s\nextend friction-parameters\n' "$rig" >"$tmp/bad.bsh"
+"$bin" "$tmp/bad.bsh" >/dev/null 2>"$tmp/bad.err"
+if [ $? -ne 0 ] && grep -q "not an extension that adds physics" "$tmp/bad.err"; then pass extend-core-refused; else
+	fail extend-core-refused "$(tr '\n' '|' <"$tmp/bad.err")"; fi
