@@ -5,7 +5,8 @@
  * Jacobian: the base parameters' columns from CVODES forward
  * sensitivities where they apply (law (31) parameters, state signals, law
  * (31) on every contact of the assembled system), the extension's (and
- * otherwise all) by forward differences of whole runs with a step relative
+ * otherwise all) by differences of whole runs (forward, or central
+ * when the base run is the sensitivity one) with a step relative
  * to the parameter (to its default for a parameter that may be 0 or
  * negative). The runs may use a Craig-Bampton reduction (reduce=K). */
 #include "sh_diag.h"
@@ -142,26 +143,47 @@ static double fd_step(const sh_dg *c, int j, double v)
 	return c->step * s;
 }
 
-/* Column j of J by a forward difference from the residual r0. */
-static int fd_column(sh_dg *c, const double *p, int j, const double *r0, double *col, bl_err *e)
+/* Residual at p with parameter j moved by h, into out (a plain run). */
+static int moved(sh_dg *c, const double *p, int j, double h, double *out, bl_err *e)
 {
 	double q[32];
 	memcpy(q, p, (size_t)c->np * sizeof *q);
-	double h = fd_step(c, j, p[j]);
-	const bl_fit_param *b = &c->par[j];
-	if (q[j] + h >= b->hi)
-		h = -h;
 	q[j] += h;
-	c->cached = 0;   /* the model now holds q: the next base run sets p again */
 	if (sh_dg_set(c, q, e) || sh_dg_simulate(c, nsim(c), 0, e))
 		return -1;
+	resid_of(c, c->sim, nsim(c), out);
+	return 0;
+}
+
+/* Column j of J: a forward difference from the residual r0 when r0 comes
+ * from a plain run; a central one (two plain runs) when r0 comes from the
+ * sensitivity integrator, whose solution differs from the plain one's at
+ * the level of the tolerances, which a difference quotient would amplify. */
+static int fd_column(sh_dg *c, const double *p, int j, const double *r0, double *col, bl_err *e)
+{
+	double h = fd_step(c, j, p[j]);
+	const bl_fit_param *b = &c->par[j];
 	long m = (long)c->nsig * c->nw;
-	resid_of(c, c->sim, nsim(c), col);
+	int central = c->sens && p[j] - h > b->lo && p[j] + h < b->hi;
+	if (!central && p[j] + h >= b->hi)
+		h = -h;
+	if (moved(c, p, j, h, col, e))
+		return -1;
+	double *lo = NULL;
+	if (central) {
+		if (!(lo = malloc((size_t)m * sizeof *lo)))
+			return bl_fail(e, "out of memory");
+		if (moved(c, p, j, -h, lo, e)) {
+			free(lo);
+			return -1;
+		}
+	}
 	double norm = 0;
 	for (long i = 0; i < m; i++) {
-		col[i] = (col[i] - r0[i]) / h;
+		col[i] = central ? (col[i] - lo[i]) / (2 * h) : (col[i] - r0[i]) / h;
 		norm += col[i] * col[i];
 	}
+	free(lo);
 	if (j >= c->nb && norm == 0) {
 		c->unobservable = 1;
 		return bl_fail(e, "parameter %s does not change the compared signals: not observable",
