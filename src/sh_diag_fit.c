@@ -265,6 +265,10 @@ int sh_dg_fit(sh_dg *c, int max_runs, bl_fit_result *res, bl_err *e)
 	bl_fit_opts_default(&fo);
 	fo.jac = jac;
 	fo.max_evals = max_runs;
+	/* the fits are compared, not reported to 8 digits: stop when a step
+	 * gains less than 1e-6 of the RSS or moves theta by less than 1e-5 */
+	fo.ftol = 1e-6;
+	fo.xtol = 1e-5;
 	c->cached = 0;
 	c->rcache = malloc((size_t)c->nsig * c->nw * sizeof *c->rcache);
 	if (!c->rcache)
