@@ -12,4 +12,5 @@ for b in build/tests/bench_*; do
 	echo "# $b"
 	"$b" || status=1
 done
+t0=$(date +%s.%N); ./bladesh scripts/identify-demo.bsh >/dev/null 2>&1 || status=1; awk -v a="$t0" -v b="$(date +%s.%N)" 'BEGIN { printf "diagnose_wall_s: %.3g\n", b - a }'
 exit $status
