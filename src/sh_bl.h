@@ -113,6 +113,10 @@ void sh_afile_abort(sh_afile *f);
 /* Writes a run's table (t and signals, rows with t in [from, to]). */
 int sh_run_write(sh_afile *f, const sh_run *r, const int *cols, int ncols, double from, double to);
 
+/* Reads method=bdf|bs23, rtol= and atol= into o (absent keys keep o's
+ * values) and checks their ranges. */
+lfi_status sh_solver_keys(lfi_interp *in, lfi_keys *k, bl_run_opts *o);
+
 /* Command handlers, one per command, in sh_bl_cmd_*.c. */
 #define SH_BL_CMD(name) lfi_status name(lfi_interp *in, int argc, char **argv, void *client)
 SH_BL_CMD(sh_cmd_reference);

@@ -109,29 +109,37 @@ out:
 	return st;
 }
 
-/* Options from the keys; checks ranges and the size of the record. */
-static lfi_status run_options(lfi_interp *in, lfi_keys *k, bl_run_opts *o, int nsig)
+lfi_status sh_solver_keys(lfi_interp *in, lfi_keys *k, bl_run_opts *o)
 {
-	int method = 0, ev = o->events;
-	long long ms = 0;
-	if (lfi_keys_double(in, k, "duration", 1.0, &o->t1) || lfi_keys_enum(in, k, "method", 0, &method) ||
-	    lfi_keys_double(in, k, "rtol", o->rtol, &o->rtol) || lfi_keys_double(in, k, "atol", o->atol, &o->atol) ||
-	    lfi_keys_double(in, k, "dt", 1e-4, &o->dt_out) || lfi_keys_bool(in, k, "events", ev, &ev) ||
-	    lfi_keys_int(in, k, "max_steps", 0, &ms))
+	int method = o->method == BL_METHOD_BS23;
+	if (lfi_keys_enum(in, k, "method", method, &method) ||
+	    lfi_keys_double(in, k, "rtol", o->rtol, &o->rtol) || lfi_keys_double(in, k, "atol", o->atol, &o->atol))
 		return LFI_ERROR;
 	o->method = method ? BL_METHOD_BS23 : BL_METHOD_BDF;
-	o->events = ev;
-	o->max_steps = (long)ms;
-	if (!(o->t1 > 0) || !isfinite(o->t1)) {
-		lfi_keys_error(in, k, "duration", "got %g; must be > 0", o->t1);
-		return LFI_ERROR;
-	}
 	if (!(o->rtol >= 1e-14 && o->rtol <= 0.1)) {
 		lfi_keys_error(in, k, "rtol", "got %g; must be 1e-14 ... 0.1", o->rtol);
 		return LFI_ERROR;
 	}
 	if (!(o->atol > 0 && o->atol < 1)) {
 		lfi_keys_error(in, k, "atol", "got %g; must lie in (0, 1)", o->atol);
+		return LFI_ERROR;
+	}
+	return LFI_OK;
+}
+
+/* Options from the keys; checks ranges and the size of the record. */
+static lfi_status run_options(lfi_interp *in, lfi_keys *k, bl_run_opts *o, int nsig)
+{
+	int ev = o->events;
+	long long ms = 0;
+	if (lfi_keys_double(in, k, "duration", 1.0, &o->t1) || sh_solver_keys(in, k, o) ||
+	    lfi_keys_double(in, k, "dt", 1e-4, &o->dt_out) || lfi_keys_bool(in, k, "events", ev, &ev) ||
+	    lfi_keys_int(in, k, "max_steps", 0, &ms))
+		return LFI_ERROR;
+	o->events = ev;
+	o->max_steps = (long)ms;
+	if (!(o->t1 > 0) || !isfinite(o->t1)) {
+		lfi_keys_error(in, k, "duration", "got %g; must be > 0", o->t1);
 		return LFI_ERROR;
 	}
 	if (!(o->dt_out > 0) || !isfinite(o->dt_out)) {

@@ -50,20 +50,7 @@ int sh_meas_signals(lfi_interp *in, const bl_system *sys, const sh_meas_rec *r, 
 lfi_status sh_meas_solver_keys(lfi_interp *in, lfi_keys *k, bl_run_opts *o)
 {
 	bl_run_opts_default(o);
-	int method = 0;
-	if (lfi_keys_double(in, k, "rtol", o->rtol, &o->rtol) || lfi_keys_double(in, k, "atol", o->atol, &o->atol) ||
-	    lfi_keys_enum(in, k, "method", 0, &method))
-		return LFI_ERROR;
-	o->method = method ? BL_METHOD_BS23 : BL_METHOD_BDF;
-	if (!(o->rtol >= 1e-14 && o->rtol <= 0.1)) {
-		lfi_keys_error(in, k, "rtol", "got %g; must be 1e-14 ... 0.1", o->rtol);
-		return LFI_ERROR;
-	}
-	if (!(o->atol > 0 && o->atol < 1)) {
-		lfi_keys_error(in, k, "atol", "got %g; must lie in (0, 1)", o->atol);
-		return LFI_ERROR;
-	}
-	return LFI_OK;
+	return sh_solver_keys(in, k, o);
 }
 
 typedef struct sim_ctx {
