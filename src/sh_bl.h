@@ -110,8 +110,12 @@ FILE *sh_afile_stream(sh_afile *f);
 int sh_afile_commit(sh_afile *f, char *err, size_t errlen);
 /* Removes the temporary file. Frees f. */
 void sh_afile_abort(sh_afile *f);
-/* Writes a run's table (t and signals, rows with t in [from, to]). */
+/* Writes a run's table (t and the signals cols[0..ncols-1], or all of them
+ * when cols is NULL; rows with t in [from, to]). 0, or -1 on a write error. */
 int sh_run_write(sh_afile *f, const sh_run *r, const int *cols, int ncols, double from, double to);
+/* Ends an atomic write: aborts it if bad (error "cannot write PATH"), else
+ * commits it (renames into place); the error names the file. Frees f. */
+lfi_status sh_afile_done(lfi_interp *in, sh_afile *f, int bad, const char *path);
 
 /* Reads method=bdf|bs23, rtol= and atol= into o (absent keys keep o's
  * values) and checks their ranges. */

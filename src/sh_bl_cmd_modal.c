@@ -122,11 +122,7 @@ static lfi_status shapes_output(lfi_interp *in, lfi_keys *k, const bl_system *sy
 		return LFI_ERROR;
 	}
 	shapes_print(sh_afile_stream(f), sys, m, md);
-	if (sh_afile_commit(f, err, sizeof err)) {
-		lfi_error(in, "%s", err);
-		return LFI_ERROR;
-	}
-	return LFI_OK;
+	return sh_afile_done(in, f, ferror(sh_afile_stream(f)), path);
 }
 
 static void modes_print(lfi_interp *in, FILE *fp, const bl_modes *md, double rpm)
@@ -155,11 +151,7 @@ static lfi_status modes_output(lfi_interp *in, lfi_keys *k, const bl_modes *md, 
 		return LFI_ERROR;
 	}
 	modes_print(in, sh_afile_stream(f), md, rpm);
-	if (sh_afile_commit(f, err, sizeof err)) {
-		lfi_error(in, "%s", err);
-		return LFI_ERROR;
-	}
-	return LFI_OK;
+	return sh_afile_done(in, f, ferror(sh_afile_stream(f)), out);
 }
 
 /* Result: a list of {frequency type} pairs. */

@@ -223,11 +223,7 @@ static lfi_status write_script(lfi_interp *in, const plot_spec *p, const char *p
 		return LFI_ERROR;
 	}
 	gp_script(sh_afile_stream(f), p, term, out);
-	if (sh_afile_commit(f, err, sizeof err)) {
-		lfi_error(in, "%s", err);
-		return LFI_ERROR;
-	}
-	return LFI_OK;
+	return sh_afile_done(in, f, ferror(sh_afile_stream(f)), path);
 }
 
 /* Runs gnuplot on the script; for a PNG, into path.tmp then renamed. */

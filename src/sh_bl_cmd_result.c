@@ -225,15 +225,8 @@ SH_BL_CMD(sh_cmd_table)
 		lfi_keys_error(in, k, "out", "%s", err);
 		goto done;
 	}
-	if (sh_run_write(f, r, cols, nc, from, to)) {
-		sh_afile_abort(f);
-		lfi_error(in, "cannot write '%s'", out);
+	if (sh_afile_done(in, f, sh_run_write(f, r, cols, nc, from, to), out))
 		goto done;
-	}
-	if (sh_afile_commit(f, err, sizeof err)) {
-		lfi_error(in, "%s", err);
-		goto done;
-	}
 	lfi_set_result(in, "");
 	st = LFI_OK;
 done:

@@ -170,27 +170,7 @@ static lfi_status run_output(lfi_interp *in, const sh_run *r, sh_afile *f, const
 {
 	if (!f)
 		return LFI_OK;
-	char err[600];
-	int *cols = malloc((size_t)r->nsig * sizeof *cols + 1);
-	if (!cols) {
-		sh_afile_abort(f);
-		lfi_error(in, "out of memory");
-		return LFI_ERROR;
-	}
-	for (int c = 0; c < r->nsig; c++)
-		cols[c] = c;
-	int bad = sh_run_write(f, r, cols, r->nsig, -INFINITY, INFINITY);
-	free(cols);
-	if (bad) {
-		sh_afile_abort(f);
-		lfi_error(in, "cannot write '%s'", out);
-		return LFI_ERROR;
-	}
-	if (sh_afile_commit(f, err, sizeof err)) {
-		lfi_error(in, "%s", err);
-		return LFI_ERROR;
-	}
-	return LFI_OK;
+	return sh_afile_done(in, f, sh_run_write(f, r, NULL, 0, -INFINITY, INFINITY), out);
 }
 
 /* reduce=K: the Craig-Bampton reduction of sys with K fixed-interface

@@ -115,12 +115,35 @@ static void header_word(FILE *fp, const sh_signal *s)
 		fprintf(fp, " %s/%s", s->name, s->unit);
 }
 
+/* Column c of the table: cols[c], or c itself when cols is NULL. */
+static int col_at(const int *cols, int c)
+{
+	return cols ? cols[c] : c;
+}
+
+lfi_status sh_afile_done(lfi_interp *in, sh_afile *f, int bad, const char *path)
+{
+	char err[600];
+	if (bad) {
+		sh_afile_abort(f);
+		lfi_error(in, "cannot write '%s'", path);
+		return LFI_ERROR;
+	}
+	if (sh_afile_commit(f, err, sizeof err)) {
+		lfi_error(in, "%s", err);
+		return LFI_ERROR;
+	}
+	return LFI_OK;
+}
+
 int sh_run_write(sh_afile *f, const sh_run *r, const int *cols, int ncols, double from, double to)
 {
 	FILE *fp = f->fp;
+	if (!cols)
+		ncols = r->nsig;
 	fprintf(fp, "# t/s");
 	for (int c = 0; c < ncols; c++)
-		header_word(fp, &r->sig[cols[c]]);
+		header_word(fp, &r->sig[col_at(cols, c)]);
 	fputc('\n', fp);
 	int w = r->nsig + 1;
 	for (long i = 0; i < r->nrows; i++) {
@@ -129,7 +152,7 @@ int sh_run_write(sh_afile *f, const sh_run *r, const int *cols, int ncols, doubl
 			continue;
 		fprintf(fp, "%.10g", row[0]);
 		for (int c = 0; c < ncols; c++)
-			fprintf(fp, " %.10g", row[1 + cols[c]]);
+			fprintf(fp, " %.10g", row[1 + col_at(cols, c)]);
 		if (fputc('\n', fp) == EOF)
 			return -1;
 	}

@@ -225,28 +225,11 @@ static lfi_status sens_keep(sens *c, const char *name, const char *out)
 		return LFI_OK;
 	char err[600];
 	sh_afile *f = sh_afile_open(out, err, sizeof err);
-	int *cols = malloc((size_t)nc * sizeof *cols);
-	if (!f || !cols) {
-		free(cols);
-		if (f)
-			sh_afile_abort(f);
-		lfi_error(c->in, "%s", f ? "out of memory" : err);
-		return LFI_ERROR;
-	}
-	for (int i = 0; i < nc; i++)
-		cols[i] = i;
-	int bad = sh_run_write(f, r, cols, nc, -INFINITY, INFINITY);
-	free(cols);
-	if (bad) {
-		sh_afile_abort(f);
-		lfi_error(c->in, "cannot write '%s'", out);
-		return LFI_ERROR;
-	}
-	if (sh_afile_commit(f, err, sizeof err)) {
+	if (!f) {
 		lfi_error(c->in, "%s", err);
 		return LFI_ERROR;
 	}
-	return LFI_OK;
+	return sh_afile_done(c->in, f, sh_run_write(f, r, NULL, 0, -INFINITY, INFINITY), out);
 }
 
 SH_MEAS_CMD(sh_cmd_sensitivity)
