@@ -95,7 +95,7 @@ static void shapes_print(FILE *fp, const bl_system *sys, const bl_model *m, cons
 			if (fabs(val[p * nm + j]) > fabs(big))
 				big = val[p * nm + j];
 		for (int p = 0; p < np && big != 0; p++)
-			val[p * nm + j] /= big;
+			val[p * nm + j] = val[p * nm + j] / big + 0.0; /* + 0.0: no "-0" */
 	}
 	for (int p = 0; p < np; p++) {
 		fprintf(fp, "%.6g", xs[p]);
