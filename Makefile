@@ -59,6 +59,18 @@ tests-build: bladesh $(UNIT_BIN)
 check: tests-build
 	sh tests/run.sh
 
+# The whole suite built with AddressSanitizer and UndefinedBehaviorSanitizer,
+# in a copy of the tree under build/san (this tree's config.mk is untouched).
+check-sanitize:
+	rm -rf $(B)/san && mkdir -p $(B)/san
+	git ls-files -co --exclude-standard | tar -cf - -T - | tar -xf - -C $(B)/san
+	cd $(B)/san && ./configure --enable-sanitizers && $(MAKE) tests-build && \
+		ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1 sh tests/run.sh
+
+# A representative subset under valgrind's memcheck: no errors, no leaks.
+check-valgrind: bladesh
+	sh tests/valgrind.sh
+
 bench: bladesh $(BENCH_BIN)
 	sh tests/bench/run.sh
 
@@ -77,7 +89,7 @@ install: bladesh
 clean:
 	rm -rf $(B) bladesh
 
-.PHONY: all check bench figures man install clean tests-build
+.PHONY: all check check-sanitize check-valgrind bench figures man install clean tests-build
 # keep the objects of the test harness between test binaries
 .SECONDARY:
--include $(shell find $(B) -name '*.d' 2>/dev/null)
+-include $(shell find $(B) -path $(B)/san -prune -o -name '*.d' -print 2>/dev/null)
