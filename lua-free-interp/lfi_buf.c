@@ -134,3 +134,15 @@ lfi_status lfi_buf_fail(lfi_interp *in, const lfi_buf *b)
 		lfi_error(in, "out of memory");
 	return LFI_ERROR;
 }
+
+lfi_status lfi_result_take(lfi_interp *in, lfi_buf *b)
+{
+	if (b->err) {
+		lfi_buf_fail(in, b);
+		lfi_buf_free(b);
+		return LFI_ERROR;
+	}
+	lfi_buf_free(&in->result);
+	in->result = *b;
+	return LFI_OK;
+}

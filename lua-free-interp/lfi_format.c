@@ -146,14 +146,7 @@ static lfi_status lfi_cmd_format(lfi_interp *in, int argc, char **argv, void *cl
 		if (b.err)
 			break;
 	}
-	if (b.err) {
-		lfi_buf_fail(in, &b);
-		lfi_buf_free(&b);
-		return LFI_ERROR;
-	}
-	lfi_buf_free(&in->result);
-	in->result = b;
-	return LFI_OK;
+	return lfi_result_take(in, &b);
 }
 
 /* Registered with the string commands. */

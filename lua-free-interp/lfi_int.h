@@ -40,6 +40,9 @@ char *lfi_strndup(const char *s, size_t n);
 char *lfi_strdup(const char *s);
 /* Sets the interpreter error for a failed buffer; returns LFI_ERROR. */
 lfi_status lfi_buf_fail(lfi_interp *in, const lfi_buf *b);
+/* Makes b the interpreter's result (LFI_OK), or, if building b failed,
+ * frees it and sets the error (LFI_ERROR). b is consumed either way. */
+lfi_status lfi_result_take(lfi_interp *in, lfi_buf *b);
 
 /* ---- UTF-8 (lfi_utf8.c) ---- */
 /* Returns the offset of the first invalid byte, or len if all valid. */

@@ -14,14 +14,7 @@ static lfi_status lfi_result_list(lfi_interp *in, int n, char *const *e)
 	lfi_buf_add(&b, "", 0);
 	for (int i = 0; i < n; i++)
 		lfi_list_append(&b, e[i], strlen(e[i]));
-	if (b.err) {
-		lfi_buf_fail(in, &b);
-		lfi_buf_free(&b);
-		return LFI_ERROR;
-	}
-	lfi_buf_free(&in->result);
-	in->result = b;
-	return LFI_OK;
+	return lfi_result_take(in, &b);
 }
 
 /* Splits argument argi; errors point at it. */
@@ -225,14 +218,7 @@ static lfi_status lfi_cmd_join(lfi_interp *in, int argc, char **argv, void *clie
 		lfi_buf_adds(&b, e[i]);
 	}
 	lfi_list_free(e, n);
-	if (b.err) {
-		lfi_buf_fail(in, &b);
-		lfi_buf_free(&b);
-		return LFI_ERROR;
-	}
-	lfi_buf_free(&in->result);
-	in->result = b;
-	return LFI_OK;
+	return lfi_result_take(in, &b);
 }
 
 /* split: at any of the (UTF-8) characters of seps; "" splits into characters. */
@@ -267,14 +253,7 @@ static lfi_status lfi_cmd_split(lfi_interp *in, int argc, char **argv, void *cli
 	if (ns) {
 		lfi_list_append(&b, s + start, n - start);
 	}
-	if (b.err) {
-		lfi_buf_fail(in, &b);
-		lfi_buf_free(&b);
-		return LFI_ERROR;
-	}
-	lfi_buf_free(&in->result);
-	in->result = b;
-	return LFI_OK;
+	return lfi_result_take(in, &b);
 }
 
 static lfi_status lfi_cmd_concat(lfi_interp *in, int argc, char **argv, void *client)
@@ -295,14 +274,7 @@ static lfi_status lfi_cmd_concat(lfi_interp *in, int argc, char **argv, void *cl
 			lfi_buf_addc(&b, ' ');
 		lfi_buf_add(&b, s, n);
 	}
-	if (b.err) {
-		lfi_buf_fail(in, &b);
-		lfi_buf_free(&b);
-		return LFI_ERROR;
-	}
-	lfi_buf_free(&in->result);
-	in->result = b;
-	return LFI_OK;
+	return lfi_result_take(in, &b);
 }
 
 static const lfi_builtin lfi_list_cmds[] = {

@@ -182,14 +182,7 @@ static lfi_status lfi_cmd_range(lfi_interp *in, int argc, char **argv, void *cli
 			return LFI_ERROR;
 		}
 	}
-	if (r.err) {
-		lfi_buf_fail(in, &r);
-		lfi_buf_free(&r);
-		return LFI_ERROR;
-	}
-	lfi_buf_free(&in->result);
-	in->result = r;
-	return LFI_OK;
+	return lfi_result_take(in, &r);
 }
 
 static const lfi_builtin lfi_sort_cmds[] = {
