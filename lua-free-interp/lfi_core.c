@@ -61,23 +61,7 @@ static lfi_status lfi_cmd_incr(lfi_interp *in, int argc, char **argv, void *clie
 
 static lfi_status lfi_cmd_append(lfi_interp *in, int argc, char **argv, void *client)
 {
-	if (argc < 2)
-		return lfi_wrong_args(in, argv);
-	lfi_var *v = lfi_var_find(in, in->frame, argv[1], 1);
-	if (!v) {
-		lfi_error(in, "out of memory");
-		return LFI_ERROR;
-	}
-	lfi_buf_add(&v->val, "", 0);
-	for (int i = 2; i < argc; i++)
-		lfi_buf_adds(&v->val, argv[i]);
-	if (v->val.err) {
-		lfi_buf_fail(in, &v->val);
-		v->val.err = 0;
-		return LFI_ERROR;
-	}
-	lfi_set_result(in, lfi_buf_str(&v->val));
-	return LFI_OK;
+	return lfi_var_extend(in, argc, argv, 0);
 }
 
 /* The arguments from first on joined with spaces (concat without list trimming). */

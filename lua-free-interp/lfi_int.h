@@ -43,6 +43,9 @@ lfi_status lfi_buf_fail(lfi_interp *in, const lfi_buf *b);
 /* Makes b the interpreter's result (LFI_OK), or, if building b failed,
  * frees it and sets the error (LFI_ERROR). b is consumed either way. */
 lfi_status lfi_result_take(lfi_interp *in, lfi_buf *b);
+/* append and lappend: adds argv[2..] to the variable argv[1] (created if
+ * absent), as text or as list elements; the result is the new value. */
+lfi_status lfi_var_extend(lfi_interp *in, int argc, char **argv, int as_list);
 
 /* ---- UTF-8 (lfi_utf8.c) ---- */
 /* Returns the offset of the first invalid byte, or len if all valid. */

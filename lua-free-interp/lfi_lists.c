@@ -117,23 +117,7 @@ static lfi_status lfi_cmd_lrange(lfi_interp *in, int argc, char **argv, void *cl
 
 static lfi_status lfi_cmd_lappend(lfi_interp *in, int argc, char **argv, void *client)
 {
-	if (argc < 2)
-		return lfi_wrong_args(in, argv);
-	lfi_var *v = lfi_var_find(in, in->frame, argv[1], 1);
-	if (!v) {
-		lfi_error(in, "out of memory");
-		return LFI_ERROR;
-	}
-	lfi_buf_add(&v->val, "", 0);
-	for (int i = 2; i < argc; i++)
-		lfi_list_append(&v->val, argv[i], strlen(argv[i]));
-	if (v->val.err) {
-		lfi_buf_fail(in, &v->val);
-		v->val.err = 0;
-		return LFI_ERROR;
-	}
-	lfi_set_result(in, lfi_buf_str(&v->val));
-	return LFI_OK;
+	return lfi_var_extend(in, argc, argv, 1);
 }
 
 static lfi_status lfi_cmd_lset(lfi_interp *in, int argc, char **argv, void *client)

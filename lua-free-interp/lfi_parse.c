@@ -139,6 +139,16 @@ static size_t lfi_inner_open(const lfi_parser *p, size_t open)
 	return (size_t)-1;
 }
 
+/* Skips a substitution, [command] or $variable, at i; returns the offset
+ * after it. Quoted and bare words both contain them. */
+static long lfi_skip_subst(lfi_parser *p, size_t i)
+{
+	if (p->text[i] == '$')
+		return lfi_skip_dollar(p, i);
+	long r = lfi_parse_bracket(p, i);
+	return r < 0 ? -1 : r + 1;
+}
+
 /* {braced} word at open; returns the offset of the close brace. */
 static long lfi_scan_brace(lfi_parser *p, size_t open)
 {
@@ -172,12 +182,8 @@ static long lfi_scan_quote(lfi_parser *p, size_t open)
 			return (long)i;
 		if (c == '\\') {
 			i += 2;
-		} else if (c == '[') {
-			if ((r = lfi_parse_bracket(p, i)) < 0)
-				return -1;
-			i = (size_t)r + 1;
-		} else if (c == '$') {
-			if ((r = lfi_skip_dollar(p, i)) < 0)
+		} else if (c == '[' || c == '$') {
+			if ((r = lfi_skip_subst(p, i)) < 0)
 				return -1;
 			i = (size_t)r;
 		} else
@@ -194,12 +200,8 @@ static long lfi_scan_bare(lfi_parser *p, size_t i, int br)
 		long r;
 		if (c == '\\') {
 			i = i + 2 < p->len ? i + 2 : p->len;
-		} else if (c == '[') {
-			if ((r = lfi_parse_bracket(p, i)) < 0)
-				return -1;
-			i = (size_t)r + 1;
-		} else if (c == '$') {
-			if ((r = lfi_skip_dollar(p, i)) < 0)
+		} else if (c == '[' || c == '$') {
+			if ((r = lfi_skip_subst(p, i)) < 0)
 				return -1;
 			i = (size_t)r;
 		} else

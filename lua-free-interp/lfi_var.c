@@ -3,6 +3,7 @@
  * made by `global` or `upvar` is a link: it names a variable of an outer
  * frame, looked up again at every access (so it never dangles). */
 #include "lfi_int.h"
+#include "lfi_list.h"
 #include <stdlib.h>
 #include <string.h>
 
@@ -119,4 +120,29 @@ const char *lfi_getvar(lfi_interp *in, const char *name)
 	if (!v || v->link_frame)
 		return NULL;
 	return lfi_buf_str(&v->val);
+}
+
+lfi_status lfi_var_extend(lfi_interp *in, int argc, char **argv, int as_list)
+{
+	if (argc < 2)
+		return lfi_wrong_args(in, argv);
+	lfi_var *v = lfi_var_find(in, in->frame, argv[1], 1);
+	if (!v) {
+		lfi_error(in, "out of memory");
+		return LFI_ERROR;
+	}
+	lfi_buf_add(&v->val, "", 0);
+	for (int i = 2; i < argc; i++) {
+		if (as_list)
+			lfi_list_append(&v->val, argv[i], strlen(argv[i]));
+		else
+			lfi_buf_adds(&v->val, argv[i]);
+	}
+	if (v->val.err) {
+		lfi_buf_fail(in, &v->val);
+		v->val.err = 0;
+		return LFI_ERROR;
+	}
+	lfi_set_result(in, lfi_buf_str(&v->val));
+	return LFI_OK;
 }
