@@ -16,6 +16,7 @@
  * && and || evaluate their right side only when needed; skipped operands
  * are parsed but not evaluated ($var is not read, [cmd] not run). */
 #include "lfi_int.h"
+#include <stdint.h>
 #include <ctype.h>
 #include <limits.h>
 #include <math.h>
@@ -69,44 +70,45 @@ static void lfi_val_str(lfi_value *v, char *s)
 	v->s = s;
 }
 
-static int lfi_ex_fail(lfi_ex *x, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
-static int lfi_ex_fail(lfi_ex *x, const char *fmt, ...)
+/* Records the first error of the expression: at byte at of it when the
+ * expression is verbatim source of the current level (at != SIZE_MAX),
+ * else at its word. Returns -1. */
+static int lfi_ex_vfail(lfi_ex *x, size_t at, const char *fmt, va_list ap)
 {
 	if (x->failed)
 		return -1;
 	lfi_buf b;
-	va_list ap;
 	lfi_buf_init(&b);
-	va_start(ap, fmt);
 	lfi_buf_vprintf(&b, fmt, ap);
-	va_end(ap);
-	lfi_error_at_arg(x->in, x->argi, "%s", lfi_buf_str(&b));
-	lfi_buf_free(&b);
-	x->failed = 1;
-	return -1;
-}
-
-/* An error at byte at of the expression: exact when the expression is
- * verbatim source of the current level, else at its word. */
-static int lfi_ex_fail_at(lfi_ex *x, size_t at, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
-static int lfi_ex_fail_at(lfi_ex *x, size_t at, const char *fmt, ...)
-{
-	if (x->failed)
-		return -1;
-	lfi_buf b;
-	va_list ap;
-	lfi_buf_init(&b);
-	va_start(ap, fmt);
-	lfi_buf_vprintf(&b, fmt, ap);
-	va_end(ap);
 	lfi_level *L = x->in->level;
-	if (L && x->site.src && x->site.src == L->site.src && x->site.base + at >= L->site.base)
+	if (at != SIZE_MAX && L && x->site.src && x->site.src == L->site.src && x->site.base + at >= L->site.base)
 		lfi_error_at_off(x->in, x->site.base + at - L->site.base, "%s", lfi_buf_str(&b));
 	else
 		lfi_error_at_arg(x->in, x->argi, "%s", lfi_buf_str(&b));
 	lfi_buf_free(&b);
 	x->failed = 1;
 	return -1;
+}
+
+static int lfi_ex_fail(lfi_ex *x, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+static int lfi_ex_fail(lfi_ex *x, const char *fmt, ...)
+{
+	va_list ap;
+	va_start(ap, fmt);
+	int r = lfi_ex_vfail(x, SIZE_MAX, fmt, ap);
+	va_end(ap);
+	return r;
+}
+
+/* An error at byte at of the expression (see lfi_ex_vfail). */
+static int lfi_ex_fail_at(lfi_ex *x, size_t at, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
+static int lfi_ex_fail_at(lfi_ex *x, size_t at, const char *fmt, ...)
+{
+	va_list ap;
+	va_start(ap, fmt);
+	int r = lfi_ex_vfail(x, at, fmt, ap);
+	va_end(ap);
+	return r;
 }
 
 /* A syntax error, quoting the expression and the place. */
