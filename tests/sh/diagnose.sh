@@ -18,15 +18,8 @@
 # and extend adds the fitted detuning to the model: the held-out RMS error
 # of compare drops to the noise.
 
-bin=$(pwd)/bladesh
-tmp=$(mktemp -d "${TMPDIR:-/tmp}/bladesh-diagnose.XXXXXX") || { echo "FAIL diagnose-tmpdir"; exit 1; }
-trap 'rm -rf "$tmp"' EXIT
-pass() { echo "PASS $1"; }
-fail() { echo "FAIL $1: $2"; }
-fig() { awk -v n="$2:" '$1 == n { print $2; exit }' "$1"; }
-check() {
-	if awk "BEGIN { exit !($2) }" </dev/null; then pass "$1"; else fail "$1" "$2"; fi
-}
+NAME=diagnose
+. tests/shlib.sh
 
 rig='reference blades=2
 friction-element pull=10

@@ -9,15 +9,8 @@
 # not used for the fit). Shortened for test time: switch-off at 0.15 s
 # instead of 0.5 s, record to 0.4 s instead of 1.5 s, at 10 kHz.
 
-bin=$(pwd)/bladesh
-tmp=$(mktemp -d "${TMPDIR:-/tmp}/bladesh-identify.XXXXXX") || { echo "FAIL identify-tmpdir"; exit 1; }
-trap 'rm -rf "$tmp"' EXIT
-pass() { echo "PASS $1"; }
-fail() { echo "FAIL $1: $2"; }
-fig() { awk -v n="$2:" '$1 == n { print $2; exit }' "$1"; }
-check() {
-	if awk "BEGIN { exit !($2) }" </dev/null; then pass "$1"; else fail "$1" "$2"; fi
-}
+NAME=identify
+. tests/shlib.sh
 
 noise=2e-6
 cat >"$tmp/rig.bsh" <<BSH

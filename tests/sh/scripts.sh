@@ -4,18 +4,8 @@
 # the script: MODEL.md's reference frequency, an analytic static limit, the
 # other integrator, and the paper's qualitative findings.
 
-bin=$(pwd)/bladesh
-tmp=$(mktemp -d "${TMPDIR:-/tmp}/bladesh-scripts.XXXXXX") || { echo "FAIL scripts-tmpdir"; exit 1; }
-trap 'rm -rf "$tmp"' EXIT
-pass() { echo "PASS $1"; }
-fail() { echo "FAIL $1: $2"; }
-
-# fig FILE NAME: the value of the headline line "NAME: value"
-fig() { awk -v n="$2:" '$1 == n { print $2; exit }' "$1"; }
-# check NAME AWK-CONDITION: passes if awk finds the condition true
-check() {
-	if awk "BEGIN { exit !($2) }" </dev/null; then pass "$1"; else fail "$1" "$2"; fi
-}
+NAME=scripts
+. tests/shlib.sh
 # script NAME ARGS...: runs a script into $tmp/NAME.out, checks status 0
 script() {
 	n=$1
