@@ -44,37 +44,50 @@ for t in build/tests/test_*; do
 	echo "unit $name: $(grep -ac '^PASS ' "$out") passed, $(grep -ac '^FAIL ' "$out") failed" >&2
 done
 
-# Golden script tests: run in tests/golden so file names in messages are short.
-cd "$top/tests/golden" || exit 1
-for s in *.bsh; do
-	[ -f "$s" ] || continue
-	name=${s%.bsh}
-	want "golden-$name" || continue
-	args=""
-	[ -f "$name.args" ] && args=$(cat "$name.args")
-	if [ -f "$name.stdin" ]; then in=$name.stdin; else in=/dev/null; fi
-	# shellcheck disable=SC2086
-	timeout "$tmo" "$top/bladesh" "$s" $args <"$in" >"$log/g.out" 2>"$log/g.err"
-	rc=$?
-	want_rc=0
-	[ -f "$name.status" ] && want_rc=$(cat "$name.status")
-	why=""
-	[ "$rc" = "$want_rc" ] || why="exit status $rc, want $want_rc"
-	if [ -f "$name.out" ] && ! cmp -s "$log/g.out" "$name.out"; then
-		why="$why${why:+; }stdout differs: $(diff "$name.out" "$log/g.out" | head -n 6 | tr '\n' '|')"
-	fi
-	if [ -f "$name.err" ] && ! cmp -s "$log/g.err" "$name.err"; then
-		why="$why${why:+; }stderr differs: $(diff "$name.err" "$log/g.err" | head -n 6 | tr '\n' '|')"
-	fi
-	if [ -z "$why" ]; then
-		passed=$((passed + 1))
-	else
-		echo "FAIL golden-$name: $why"
-		failed=$((failed + 1))
-	fi
-done
-echo "golden: done" >&2
-cd "$top" || exit 1
+# Script cases: NAME.bsh run by bladesh, or NAME.sh run by sh with $BLADESH
+# naming the binary, in the case's own directory so file names in messages
+# are short. Optional NAME.args, NAME.stdin; checked against NAME.out (stdout),
+# NAME.err (stderr) and NAME.status (exit status, 0 when absent).
+#   golden tests    tests/golden/NAME.bsh         (scripts and their output)
+#   bad input       tests/bad-input/NAME.{bsh,sh} (each bad input, its error)
+# run_cases DIR PREFIX
+run_cases() {
+	cd "$top/$1" || exit 1
+	for s in *.bsh *.sh; do
+		[ -f "$s" ] || continue
+		name=${s%.*}
+		want "$2-$name" || continue
+		args=""
+		[ -f "$name.args" ] && args=$(cat "$name.args")
+		if [ -f "$name.stdin" ]; then in=$name.stdin; else in=/dev/null; fi
+		case $s in
+		*.sh) BLADESH=$top/bladesh timeout "$tmo" sh "$s" <"$in" >"$log/g.out" 2>"$log/g.err" ;;
+		# shellcheck disable=SC2086
+		*) timeout "$tmo" "$top/bladesh" "$s" $args <"$in" >"$log/g.out" 2>"$log/g.err" ;;
+		esac
+		rc=$?
+		want_rc=0
+		[ -f "$name.status" ] && want_rc=$(cat "$name.status")
+		why=""
+		[ "$rc" = "$want_rc" ] || why="exit status $rc, want $want_rc"
+		if [ -f "$name.out" ] && ! cmp -s "$log/g.out" "$name.out"; then
+			why="$why${why:+; }stdout differs: $(diff "$name.out" "$log/g.out" | head -n 6 | tr '\n' '|')"
+		fi
+		if [ -f "$name.err" ] && ! cmp -s "$log/g.err" "$name.err"; then
+			why="$why${why:+; }stderr differs: $(diff "$name.err" "$log/g.err" | head -n 6 | tr '\n' '|')"
+		fi
+		if [ -z "$why" ]; then
+			passed=$((passed + 1))
+		else
+			echo "FAIL $2-$name: $why"
+			failed=$((failed + 1))
+		fi
+	done
+	echo "$2: done" >&2
+	cd "$top" || exit 1
+}
+run_cases tests/golden golden
+[ -d tests/bad-input ] && run_cases tests/bad-input bad
 
 for t in tests/sh/*.sh; do
 	[ -f "$t" ] || continue
