@@ -46,28 +46,41 @@ static int rhs(sunrealtype t, N_Vector y, N_Vector ydot, void *ud)
 	return bl_ode_rhs(r->ode, t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
 }
 
-/* s' = J s + df/dp_k */
+/* s' = J s + df/dp_k, df/dp_k by a central difference of the law's
+ * parameter, one-sided where p + h or p - h leaves the law's range (f_d at
+ * f_s, say); ydot is f at p. */
 static int sens_rhs(int Ns, sunrealtype t, N_Vector y, N_Vector ydot, int iS, N_Vector yS, N_Vector ySdot,
 		    void *ud, N_Vector tmp1, N_Vector tmp2)
 {
 	sens_run *r = ud;
-	(void)Ns, (void)ydot, (void)tmp1, (void)tmp2;
-	double *yv = N_VGetArrayPointer(y), *sd = N_VGetArrayPointer(ySdot);
+	(void)Ns, (void)tmp1, (void)tmp2;
+	double *yv = N_VGetArrayPointer(y), *sd = N_VGetArrayPointer(ySdot), *f0 = N_VGetArrayPointer(ydot);
 	if (bl_ode_jac_times(r->ode, t, yv, N_VGetArrayPointer(yS), sd))
 		return 1;
 	int k = r->par[iS];
 	double p = r->sys->laws[0].p[k], h = 1e-6 * fabs(p);
 	if (h == 0)
 		h = 1e-12;
-	int bad = law_set(r->sys, k, p + h) || bl_ode_rhs(r->ode, t, yv, r->fp) ||
-		  law_set(r->sys, k, p - h) || bl_ode_rhs(r->ode, t, yv, r->fm);
+	int up = law_set(r->sys, k, p + h) == 0 && bl_ode_rhs(r->ode, t, yv, r->fp) == 0;
+	int dn = law_set(r->sys, k, p - h) == 0 && bl_ode_rhs(r->ode, t, yv, r->fm) == 0;
 	if (law_set(r->sys, k, p))
 		return -1;
-	if (bad)
+	if (!up && !dn)
 		return 1;
+	const double *a = up ? r->fp : f0, *b = dn ? r->fm : f0;
+	double w = (up && dn ? 2 : 1) * h;
 	for (int64_t i = 0; i < 2 * r->n; i++)
-		sd[i] += (r->fp[i] - r->fm[i]) / (2 * h);
+		sd[i] += (a[i] - b[i]) / w;
 	return 0;
+}
+
+/* CVODES' messages go into the report of the failure, not to stderr. */
+static void sens_err(int code, const char *module, const char *func, char *msg, void *ud)
+{
+	sens_run *r = ud;
+	(void)func;
+	if (code < 0 && r && !r->msg[0])   /* a setup failure's own report first */
+		snprintf(r->msg, sizeof r->msg, "%s: %s", module ? module : "", msg ? msg : "");
 }
 
 /* ---- the Newton systems: CVLS's linear system function does the work ---- */
@@ -160,6 +173,7 @@ static int cv_setup(cv *c, sens_run *r, const bl_run_opts *o, bl_err *e)
 		a[i] = o->atol, a[r->n + i] = av;
 	TRY(CVodeInit(c->mem, rhs, o->t0, c->y), "CVodeInit");
 	TRY(CVodeSetUserData(c->mem, r), "CVodeSetUserData");
+	TRY(CVodeSetErrHandlerFn(c->mem, sens_err, r), "CVodeSetErrHandlerFn");
 	TRY(CVodeSVtolerances(c->mem, o->rtol, c->av), "CVodeSVtolerances");
 	TRY(CVodeSetMaxNumSteps(c->mem, o->max_steps > 0 ? o->max_steps : 100000000L), "CVodeSetMaxNumSteps");
 	TRY(CVodeSetMaxOrd(c->mem, o->max_order > 0 ? o->max_order : o->rtol >= 1e-4 ? 3 : o->rtol >= 1e-7 ? 4 : 5),
@@ -232,7 +246,8 @@ static int cv_march(cv *c, sens_run *r, const bl_run_opts *o, bl_sens_fn out, vo
 		if (tr < tstop) {   /* step on to the edge */
 			int f = CVode(c->mem, tstop, c->y, &tr, CV_NORMAL);
 			if (f < 0)
-				return bl_fail(e, "CVODES with sensitivities failed at t = %g s: %s", tr, CVodeGetReturnFlagName(f));
+				return bl_fail(e, "CVODES with sensitivities failed at t = %g s: %s%s%s", tr,
+					       CVodeGetReturnFlagName(f), r->msg[0] ? ": " : "", r->msg);
 			TRY(CVodeGetSens(c->mem, &tr, c->yS), "CVodeGetSens");
 		}
 		t = tstop;

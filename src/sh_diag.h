@@ -31,12 +31,17 @@ typedef struct sh_dg {
 	int nx, xi[BL_EXT_MAXP];    /* fitted extension parameters: indices */
 	int np;                     /* nb + nx */
 	bl_fit_param par[32];
+	double start0[32];          /* the base parameters in the session's model */
 	int nsig;
 	sh_signal *sig;             /* parsed against the full system */
 	const double *t;
 	long ntot;                  /* samples in the record */
 	long i0, nw;                /* fit window */
-	long h0, hn;                /* held-out window */
+	long h0, hn;                /* held-out window (of hr if set) */
+	const sh_meas_rec *hr;      /* held-out record (NULL: a window of r) */
+	int hcol[64];               /* its column of each compared signal */
+	const char *hsetup;         /* script setting hr's test conditions */
+	double *hsim;               /* nsig x hr's samples */
 	double *scale;              /* RMS of each signal in the fit window */
 	double *sim, *dsim;         /* nsig x ntot; np x nsig x ntot */
 	int lawpar[32];
@@ -54,16 +59,27 @@ typedef struct sh_dg {
 	const char *label;          /* progress prefix */
 } sh_dg;
 
+/* A copy of m changed by the commands of script (the conditions of a
+ * second test: excite, speed, ...), evaluated with the copy as the
+ * session's model; NULL with e set if the script fails or changes the
+ * mesh or the contacts. */
+bl_model *sh_diag_model_setup(lfi_interp *in, const bl_model *m, const char *script, bl_err *e);
+
 /* Sets the parameters p[np] in c->m (base names, then the extension). */
 int sh_dg_set(sh_dg *c, const double *p, bl_err *e);
 /* Simulates c->m from rest at the first n record times into c->sim (and
  * c->dsim with sensitivities if dy). */
 int sh_dg_simulate(sh_dg *c, long n, int dy, bl_err *e);
 /* Start of each positive extension parameter: the best of its default
- * times 0.01, 0.1, 1, 10, 100 (within its range), one run each, the others
+ * times 0.01, 0.1, 1, ..., 10^4 (within its range), one run each, the others
  * at their starts (a default far from the record's value leaves
  * Levenberg-Marquardt in a flat or distant valley). */
 int sh_dg_scan(sh_dg *c, bl_err *e);
+/* 1 if a base parameter of p (other than its start0) lies within 1 % of
+ * the width of a finite range at its end, where the logistic transform
+ * holds it (the base fit pushed it there to stand in for a missing
+ * effect): a candidate then also fits from the session model's values. */
+int sh_dg_pinned(const sh_dg *c, const double *p);
 /* Fits c->par (values updated); res as bl_fit_lm's. */
 int sh_dg_fit(sh_dg *c, int max_runs, bl_fit_result *res, bl_err *e);
 /* At c->par: one run over the whole record; relative RMS on the fit window

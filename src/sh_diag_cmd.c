@@ -49,6 +49,8 @@ static const lfi_keyspec dg_keys[] = {
 	{ "fit_from", LFI_KEY_DOUBLE, 0, NULL, "start of the fit window, s" },
 	{ "fit_to", LFI_KEY_DOUBLE, 0, NULL, "end of the fit window, s" },
 	{ "holdout", LFI_KEY_STRING, 0, NULL, "held-out window FROM:TO, s" },
+	{ "holdout_record", LFI_KEY_STRING, 0, NULL, "a second record held out (default none)" },
+	{ "holdout_setup", LFI_KEY_STRING, 0, NULL, "commands setting the second record's test conditions" },
 	{ "params", LFI_KEY_STRING, 0, NULL, "base parameters (default fd with law (31), else zeta)" },
 	{ "candidates", LFI_KEY_STRING, 0, NULL, "extensions to try (default the whole catalogue)" },
 	{ "reduce", LFI_KEY_INT, 0, NULL, "Craig-Bampton modes per blade for the runs" },
@@ -70,6 +72,7 @@ typedef struct dg_ctx {
 	int nb;
 	const bl_extension *cx[DG_MAXC];
 	int ncx;
+	sh_meas *meas;              /* the records */
 	sh_dg proto;                /* shared: record, windows, signals, buffers, options */
 	long max_runs;
 	sh_diag_state *st;
@@ -112,14 +115,71 @@ static void window(const double *t, long n, double from, double to, long *i0, lo
 	*i0 = i, *cnt = j - i;
 }
 
+/* holdout_record=, holdout_setup=: a second record and the commands that
+ * set its test conditions (checked once on the session's model). */
+static lfi_status dg_hold_record(dg_ctx *d)
+{
+	const char *name, *setup;
+	sh_dg *c = &d->proto;
+	if (lfi_keys_string(d->in, d->k, "holdout_record", NULL, &name) ||
+	    lfi_keys_string(d->in, d->k, "holdout_setup", NULL, &setup))
+		return LFI_ERROR;
+	if (setup && !name) {
+		lfi_keys_error(d->in, d->k, "holdout_setup", "sets up a second record: give holdout_record=NAME too");
+		return LFI_ERROR;
+	}
+	if (!name)
+		return LFI_OK;
+	for (int i = 0; i < d->meas->nrec && !c->hr; i++)
+		if (strcmp(d->meas->rec[i]->name, name) == 0)
+			c->hr = d->meas->rec[i];
+	if (!c->hr) {
+		lfi_keys_error(d->in, d->k, "holdout_record", "no record named '%s' (see 'records')", name);
+		return LFI_ERROR;
+	}
+	if (setup) {
+		bl_err e = { "" };
+		bl_model *m = sh_diag_model_setup(d->in, d->s->model, setup, &e);
+		if (!m) {
+			lfi_keys_error(d->in, d->k, "holdout_setup", "%s", e.msg);
+			return LFI_ERROR;
+		}
+		bl_model_free(m);
+		c->hsetup = setup;
+	}
+	return LFI_OK;
+}
+
+/* Each signal of the fit record in the held-out record: hcol[]. */
+static lfi_status dg_hold_columns(dg_ctx *d)
+{
+	sh_dg *c = &d->proto;
+	const sh_meas_rec *r = d->r, *h = c->hr;
+	for (int j = 0; h && j < r->nmap; j++) {
+		c->hcol[j] = -1;
+		for (int q = 0; q < h->nmap; q++)
+			if (strcmp(h->sig[q], r->sig[j]) == 0)
+				c->hcol[j] = h->col[q];
+		if (c->hcol[j] < 0) {
+			lfi_keys_error(d->in, d->k, "holdout_record", "record %s does not measure signal %s, which record %s compares",
+				       h->name, r->sig[j], r->name);
+			return LFI_ERROR;
+		}
+	}
+	return LFI_OK;
+}
+
 /* fit=, fit_from=, fit_to=, holdout=: default the first half for the fit,
- * the rest held out. */
+ * the rest held out; with a held-out record, the whole record for the fit
+ * and the held-out one whole (holdout= is then a window of it). */
 static lfi_status dg_windows(dg_ctx *d)
 {
 	sh_dg *c = &d->proto;
-	const bl_record *rec = d->r->rec;
-	const double *t = rec->col[rec->tcol];
-	double t0 = t[0], t1 = t[rec->n - 1], a = t0, b = 0.5 * (t0 + t1), ha = 0, hb = 0;
+	if (dg_hold_record(d))
+		return LFI_ERROR;
+	const bl_record *rec = d->r->rec, *hrec = c->hr ? c->hr->rec : rec;
+	const double *t = rec->col[rec->tcol], *ht = hrec->col[hrec->tcol];
+	double t0 = t[0], t1 = t[rec->n - 1], a = t0, b = c->hr ? t1 : 0.5 * (t0 + t1), ha = 0, hb = 0;
 	int g, hg;
 	if (range_key(d, "fit", &a, &b, &g) || lfi_keys_double(d->in, d->k, "fit_from", a, &a) ||
 	    lfi_keys_double(d->in, d->k, "fit_to", b, &b) || range_key(d, "holdout", &ha, &hb, &hg))
@@ -127,23 +187,23 @@ static lfi_status dg_windows(dg_ctx *d)
 	c->t = t;
 	c->ntot = rec->n;
 	window(t, rec->n, a, b, &c->i0, &c->nw);
-	if (!hg) {
-		if (c->i0 + c->nw < rec->n)
-			ha = t[c->i0 + c->nw], hb = t1;
-		else
-			ha = t0, hb = c->i0 > 0 ? t[c->i0 - 1] : t0 - 1;
-	}
-	window(t, rec->n, ha, hb, &c->h0, &c->hn);
+	if (!hg && c->hr)
+		ha = ht[0], hb = ht[hrec->n - 1];
+	else if (!hg && c->i0 + c->nw < rec->n)
+		ha = t[c->i0 + c->nw], hb = t1;
+	else if (!hg)
+		ha = t0, hb = c->i0 > 0 ? t[c->i0 - 1] : t0 - 1;
+	window(ht, hrec->n, ha, hb, &c->h0, &c->hn);
 	if (c->nw < 40) {
 		lfi_error(d->in, "record %s has %ld samples in the fit window [%g, %g] s: too few", d->r->name, c->nw, a, b);
 		return LFI_ERROR;
 	}
 	if (c->hn < 10) {
 		lfi_error(d->in, "record %s has %ld samples in the held-out window [%g, %g] s: too few (give holdout=FROM:TO)",
-			  d->r->name, c->hn, ha, hb);
+			  c->hr ? c->hr->name : d->r->name, c->hn, ha, hb);
 		return LFI_ERROR;
 	}
-	return LFI_OK;
+	return dg_hold_columns(d);
 }
 
 /* params=: names checked against the model. */
@@ -244,7 +304,9 @@ static lfi_status dg_setup(dg_ctx *d)
 	c->scale = calloc((size_t)c->nsig, sizeof *c->scale);
 	c->sim = malloc((size_t)c->nsig * c->ntot * sizeof *c->sim);
 	c->dsim = malloc((size_t)(d->nb + 4) * c->nsig * c->ntot * sizeof *c->dsim);
-	if (!c->sig || !c->scale || !c->sim || !c->dsim) {
+	if (c->hr)
+		c->hsim = malloc((size_t)c->nsig * c->hr->rec->n * sizeof *c->hsim);
+	if (!c->sig || !c->scale || !c->sim || !c->dsim || (c->hr && !c->hsim)) {
 		lfi_error(d->in, "out of memory");
 		return LFI_ERROR;
 	}
@@ -285,6 +347,58 @@ static int can_sens(const sh_dg *c)
 	return c->m->nfric > 0;
 }
 
+/* The range of base parameter j: f_d kept below f_s (and f_s above f_d)
+ * of law (31) when only one of them is fitted, else positive (ln p). */
+static bl_fit_param law_range(dg_ctx *d, char **names, int nb, int j, double v)
+{
+	bl_fit_param q = { v, -INFINITY, INFINITY };
+	const bl_model *m = d->s->model;
+	if (m->nfric < 1 || strcmp(m->fric[0].law.name, "paper") != 0)
+		return q;
+	int fs = 0, fd = 0;
+	for (int i = 0; i < nb; i++)
+		fs |= strcmp(names[i], "fs") == 0, fd |= strcmp(names[i], "fd") == 0;
+	double other;
+	if (strcmp(names[j], "fd") == 0 && !fs && sh_meas_param_get(d->in, m, "fs", &other, -1) == 0 && v < other)
+		q.lo = 0, q.hi = other;
+	else if (strcmp(names[j], "fs") == 0 && !fd && sh_meas_param_get(d->in, m, "fd", &other, -1) == 0 && v > other)
+		q.lo = other;
+	return q;
+}
+
+/* The scan of the extension's starts (with one) and the fit. */
+static int scan_fit(dg_ctx *d, sh_dg *c, bl_fit_result *res, bl_err *e)
+{
+	if (c->x && sh_dg_scan(c, e))
+		return -1;
+	return sh_dg_fit(c, (int)d->max_runs, res, e);
+}
+
+/* The fit of c again with the base parameters from the session model's
+ * values and the extension's from its start; kept if its RSS is lower. */
+static void refit_from_model(dg_ctx *d, sh_dg *c, bl_fit_result *res)
+{
+	sh_dg c2 = *c;
+	bl_fit_result r2 = { 0 };
+	bl_err e2 = { "" };
+	for (int j = 0; j < c->nb; j++)
+		c2.par[j].value = c->start0[j];
+	for (int j = 0; j < c->nx; j++)
+		c2.par[c->nb + j].value = c->xp[c->xi[j]];
+	if (!c->quiet)
+		fprintf(stderr, "diagnose: %s: the base fit is at the end of a range: fitting again from the model's values\n",
+			c->label);
+	int rc = scan_fit(d, &c2, &r2, &e2);
+	c->runs = c2.runs, c->sens_runs = c2.sens_runs;
+	if (rc == 0 && r2.rms < res->rms) {
+		memcpy(c->par, c2.par, sizeof c->par);
+		c->sens = c2.sens;
+		bl_fit_result t = *res;
+		*res = r2, r2 = t;
+	}
+	bl_fit_result_free(&r2);
+}
+
 /* A fit named by cand: base parameters names[0..nb-1] (start base[]), and
  * the extension x (NULL: none) from its values in the model or defaults;
  * noise (may be NULL) gets the noise of each signal's residual. */
@@ -296,8 +410,10 @@ static int dg_fit_one(dg_ctx *d, dg_cand *cand, char **names, int nb, const doub
 	if (!c.m)
 		return bl_fail(e, "out of memory");
 	c.bname = names, c.nb = nb, c.x = cand->x, c.label = cand->name, c.runs = c.sens_runs = 0;
-	for (int j = 0; j < nb; j++)
-		c.par[j] = (bl_fit_param){ base[j], -INFINITY, INFINITY };
+	for (int j = 0; j < nb; j++) {
+		c.par[j] = law_range(d, names, nb, j, base[j]);
+		sh_meas_param_get(d->in, d->s->model, names[j], &c.start0[j], -1);
+	}
 	c.np = nb, c.nx = 0;
 	int rc = 0;
 	if (c.x) {
@@ -317,14 +433,14 @@ static int dg_fit_one(dg_ctx *d, dg_cand *cand, char **names, int nb, const doub
 	c.sens = can_sens(&c);
 	for (int j = 0; j < nb; j++)
 		c.lawpar[j] = sh_meas_law_param(names[j]);
-	if (!rc && c.x)
-		rc = sh_dg_scan(&c, e);
 	bl_fit_result res = { 0 };
+	if (!rc)
+		rc = scan_fit(d, &c, &res, e);
+	if (!rc && c.x && sh_dg_pinned(&c, base))
+		refit_from_model(d, &c, &res);
 	double nbuf[64];
 	if (!noise)
 		noise = nbuf;
-	if (!rc)
-		rc = sh_dg_fit(&c, (int)d->max_runs, &res, e);
 	if (!rc)
 		rc = sh_dg_eval(&c, &cand->rms_fit, &cand->sc.rms_hold, &cand->sc.rss, noise, e);
 	cand->np = c.np, cand->sc.k = c.np, cand->sc.ok = !rc, cand->runs = c.runs;
@@ -477,8 +593,11 @@ static const char *dg_print(dg_ctx *d, double sigma, const double *noise, const 
 	printf("record: %s\n", d->r->name);
 	printf("fit_from_s: %s\n", lfi_format_double(in, p->t[p->i0], b));
 	printf("fit_to_s: %s\n", lfi_format_double(in, p->t[p->i0 + p->nw - 1], b));
-	printf("holdout_from_s: %s\n", lfi_format_double(in, p->t[p->h0], b));
-	printf("holdout_to_s: %s\n", lfi_format_double(in, p->t[p->h0 + p->hn - 1], b));
+	const bl_record *hr = p->hr ? p->hr->rec : d->r->rec;
+	if (p->hr)
+		printf("holdout_record: %s\n", p->hr->name);
+	printf("holdout_from_s: %s\n", lfi_format_double(in, hr->col[hr->tcol][p->h0], b));
+	printf("holdout_to_s: %s\n", lfi_format_double(in, hr->col[hr->tcol][p->h0 + p->hn - 1], b));
 	printf("samples_fit: %ld\n", p->nw * p->nsig);
 	printf("samples_holdout: %ld\n", p->hn * p->nsig);
 	printf("criterion: BIC = n ln(RSS/n) + k ln n\n");
@@ -543,6 +662,7 @@ static lfi_status sh_cmd_diagnose(lfi_interp *in, int argc, char **argv, void *c
 		lfi_error(in, "diagnose: the measured-data commands are not registered");
 		goto out;
 	}
+	d.meas = m;
 	if (!(d.s = sh_meas_session(in)) || !sh_need_model(in, d.s) || !(d.r = sh_meas_pick(in, m, d.k)) ||
 	    dg_windows(&d) || dg_params(&d) || dg_candidates(&d) || dg_setup(&d))
 		goto out;
@@ -552,7 +672,7 @@ out:
 		d.st->nc = 0;
 	if (d.bname)
 		lfi_list_free(d.bname, d.nb);
-	free(d.proto.sig), free(d.proto.scale), free(d.proto.sim), free(d.proto.dsim);
+	free(d.proto.sig), free(d.proto.scale), free(d.proto.sim), free(d.proto.dsim), free(d.proto.hsim);
 	lfi_keys_free(d.k);
 	return st;
 }
@@ -656,14 +776,16 @@ static lfi_status sh_cmd_extend(lfi_interp *in, int argc, char **argv, void *cli
 
 static const lfi_cmddef diag_cmds[] = {
 	{ "diagnose", sh_cmd_diagnose, NULL, NULL,
-	  "diagnose ?record=NAME? ?fit=FROM:TO | fit_from=S fit_to=S? ?holdout=FROM:TO? ?params=LIST? "
+	  "diagnose ?record=NAME? ?fit=FROM:TO | fit_from=S fit_to=S? ?holdout=FROM:TO? ?holdout_record=NAME? "
+	  "?holdout_setup=SCRIPT? ?params=LIST? "
 	  "?candidates=LIST? ?reduce=K? ?rtol=R? ?atol=A? ?method=bdf|bs23? ?step=REL? ?max_runs=N? ?quiet=BOOL?",
 	  "Finds which physical effect of the extension catalogue (see extensions), if any, explains what "
 	  "the current model misses in a record (default the latest). The model itself is not changed; "
 	  "extend adds the effect found.\n\n"
 	  "1. It calibrates the base model: the parameters of params= (names as for calibrate; default "
-	  "fd with the friction law (31), as the identification rig calibrates it, else zeta; with fs "
-	  "among them a fit that crosses f_s < f_d fails), fitted in ln p by least squares over the fit "
+	  "fd with the friction law (31), as the identification rig calibrates it, else zeta; f_d is "
+	  "kept below f_s, or f_s above f_d, when only one of them is fitted, and with both a fit that "
+	  "crosses f_s < f_d fails), fitted in ln p by least squares over the fit "
 	  "window (fit=FROM:TO, or fit_from= and fit_to=; default the first half of the record). "
 	  "2. For each candidate (candidates=, default the whole catalogue), on a copy of the model, it "
 	  "applies the extension from its defaults (its settings such as blade= keep their defaults) and "
@@ -679,8 +801,13 @@ static const lfi_cmddef diag_cmds[] = {
 	  "relative to its default). reduce=K runs the Craig-Bampton reduction with K modes per blade "
 	  "(faster; its own model error counts as misfit), rtol=, atol=, method= as for calibrate. "
 	  "3. Each fit is scored by its RMS error (relative to the record's RMS in the fit window) on the "
-	  "fit window and on the held-out window (holdout=FROM:TO; default the rest of the record after "
-	  "the fit window, else before it), which no fit sees, and by the Bayesian information criterion "
+	  "fit window and on held-out data, which no fit sees: a window of the record (holdout=FROM:TO; "
+	  "default the rest of the record after the fit window, else before it), or a second record "
+	  "(holdout_record=NAME, measuring the same signals; the fit window is then the whole first "
+	  "record by default and holdout= a window of the second). The second record may come from "
+	  "another test: holdout_setup=SCRIPT holds the commands that set its conditions (excite, "
+	  "speed, friction-element pull=, ...; not the mesh), run on a copy of each fitted model "
+	  "before its held-out run. The held-out residual is scaled as the fit one. Each fit is also scored by the Bayesian information criterion "
 	  "BIC = n ln(RSS/n) + k ln n of its fit residual (n residuals, k fitted parameters). The noise "
 	  "level sigma is the deviation of the base fit's residual over the whole record, from its "
 	  "median second difference (the residual's high-frequency part).\n\n"
@@ -702,8 +829,10 @@ static const lfi_cmddef diag_cmds[] = {
 	  "Progress goes to standard error unless quiet=yes; Ctrl-C stops it (an error, the model "
 	  "unchanged). Returns the cause.\n\n"
 	  "  diagnose fit=0:0.2 holdout=0.2:0.4\n"
+	  "  diagnose record=rig15 holdout_record=rig20 holdout_setup={excite harmonic amplitude=20 "
+	  "frequency=131.65 phase_deg=180 off=0.1}\n"
 	  "  diagnose params={fs fd d} candidates={contact-stiffness detuning-mass} reduce=6",
-	  KEYS("record", "fit", "fit_from", "fit_to", "holdout", "params", "candidates", "reduce", "rtol", "atol",
+	  KEYS("record", "fit", "fit_from", "fit_to", "holdout", "holdout_record", "holdout_setup", "params", "candidates", "reduce", "rtol", "atol",
 	       "method", "step", "max_runs", "quiet") },
 	{ "extend", sh_cmd_extend, NULL, NULL,
 	  "extend NAME ?key=value ...? ?base=BOOL?",

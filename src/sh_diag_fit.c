@@ -227,35 +227,60 @@ static double rss_at(sh_dg *c, const double *p, bl_err *e)
 	return ss;
 }
 
-int sh_dg_scan(sh_dg *c, bl_err *e)
+/* The scan from p (base values fixed): each positive extension parameter
+ * in turn at its start times 0.01 ... 10^4, kept at the best; returns the
+ * best RSS (NaN if no run succeeded, or interrupted). */
+static double scan_from(sh_dg *c, double *p, bl_err *e)
 {
-	static const double f[5] = { 1, 0.01, 0.1, 10, 100 };
-	double p[32];
-	for (int j = 0; j < c->np; j++)
-		p[j] = c->par[j].value;
+	static const double f[7] = { 1, 0.01, 0.1, 10, 100, 1e3, 1e4 };
+	double best = NAN;
 	for (int j = c->nb; j < c->np; j++) {
 		const bl_ext_param *q = &c->x->param[c->xi[j - c->nb]];
 		if (!q->positive)
 			continue;
-		double v0 = p[j], best = INFINITY, bv = v0;
-		for (int s = 0; s < 5; s++) {
+		double v0 = p[j], bv = v0;
+		best = NAN;
+		for (int s = 0; s < 7; s++) {
 			p[j] = v0 * f[s];
 			if (!(p[j] > 0 && p[j] < q->hi))
 				continue;
 			double ss = rss_at(c, p, e);
-			if (isnan(ss)) {
-				if (lfi_interrupted(c->in))
-					return -1;
+			if (lfi_interrupted(c->in))
+				return NAN;
+			if (isnan(ss))
 				continue;
-			}
 			if (!c->quiet)
 				fprintf(stderr, "diagnose: %s: start %s = %g: rms %.4g (relative)\n", c->label, q->name, p[j],
 					sqrt(ss / ((double)c->nsig * c->nw)));
-			if (ss < best)
+			if (!(ss >= best))
 				best = ss, bv = p[j];
 		}
-		p[j] = c->par[j].value = bv;
+		p[j] = bv;
 	}
+	return isnan(best) ? rss_at(c, p, e) : best;
+}
+
+int sh_dg_pinned(const sh_dg *c, const double *p)
+{
+	for (int j = 0; j < c->nb; j++) {
+		const bl_fit_param *b = &c->par[j];
+		double w = b->hi - b->lo;
+		if (isfinite(w) && (p[j] - b->lo < 0.01 * w || b->hi - p[j] < 0.01 * w) && p[j] != c->start0[j])
+			return 1;
+	}
+	return 0;
+}
+
+int sh_dg_scan(sh_dg *c, bl_err *e)
+{
+	double p[32];
+	for (int j = 0; j < c->np; j++)
+		p[j] = c->par[j].value;
+	scan_from(c, p, e);
+	if (lfi_interrupted(c->in))
+		return -1;
+	for (int j = c->nb; j < c->np; j++)
+		c->par[j].value = p[j];
 	return 0;
 }
 
@@ -280,6 +305,33 @@ int sh_dg_fit(sh_dg *c, int max_runs, bl_fit_result *res, bl_err *e)
 	return rc;
 }
 
+/* Relative RSS over the held-out window of the held-out record at the
+ * current parameters: the model set up by c->hsetup (if any) run at its
+ * times. */
+static int hold_rss(sh_dg *c, double *sh, bl_err *e)
+{
+	const bl_record *d = c->hr->rec;
+	bl_model *m0 = c->m, *hm = NULL;
+	if (c->hsetup && !(hm = sh_diag_model_setup(c->in, c->m, c->hsetup, e)))
+		return -1;
+	const double *t0 = c->t;
+	double *s0 = c->sim;
+	if (hm)
+		c->m = hm;
+	c->t = d->col[d->tcol], c->sim = c->hsim;
+	int rc = sh_dg_simulate(c, d->n, 0, e);
+	c->t = t0, c->sim = s0, c->m = m0;
+	bl_model_free(hm);
+	if (rc)
+		return -1;
+	for (int j = 0; j < c->nsig; j++)
+		for (long i = c->h0; i < c->h0 + c->hn; i++) {
+			double x = (c->hsim[j * d->n + i] - d->col[c->hcol[j]][i]) / c->scale[j];
+			*sh += x * x;
+		}
+	return 0;
+}
+
 int sh_dg_eval(sh_dg *c, double *rms_fit, double *rms_hold, double *rss, double *noise, bl_err *e)
 {
 	double p[32];
@@ -297,11 +349,13 @@ int sh_dg_eval(sh_dg *c, double *rms_fit, double *rms_hold, double *rss, double 
 			r[i] = c->sim[j * c->ntot + i] - d->col[c->r->col[j]][i];
 		for (long i = c->i0; i < c->i0 + c->nw; i++)
 			sf += r[i] * r[i] / (c->scale[j] * c->scale[j]);
-		for (long i = c->h0; i < c->h0 + c->hn; i++)
+		for (long i = c->h0; !c->hr && i < c->h0 + c->hn; i++)
 			sh += r[i] * r[i] / (c->scale[j] * c->scale[j]);
 		noise[j] = bl_noise_sigma(r, c->ntot);
 	}
 	free(r);
+	if (c->hr && hold_rss(c, &sh, e))
+		return -1;
 	*rss = sf;
 	*rms_fit = sqrt(sf / ((double)c->nsig * c->nw));
 	*rms_hold = c->hn ? sqrt(sh / ((double)c->nsig * c->hn)) : NAN;

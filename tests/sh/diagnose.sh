@@ -16,7 +16,17 @@
 #   k_e = 2600 N/m instead of 2000 (outside the catalogue, k_e not fitted)
 #                                            cause: unexplained
 # and extend adds the fitted detuning to the model: the held-out RMS error
-# of compare drops to the noise.
+# of compare drops to the noise. Three more cases each make their own
+# records (case_own):
+#   sensor-offset e = 3 cm on blade 2, the record maps vs2; its torsion part
+#     lives in the forced phase, so the held-out data are a second record
+#     at 20 N (holdout_record=, holdout_setup=); noise 0.5 um, 8 modes per
+#     blade (the reduction's error at 4 biases e)  named, e within 3 sigma
+#   friction-parameters: the true d is 6 s/m, not 2 (fd fitted as base)
+#                                            named, d within 3 sigma
+#   a forced rotating run (263.3 rpm, 15 N at f1, no switch-off) with
+#     quadratic-damping cq = 5 kg/m, fit [0, 0.2] s, held out (0.2, 0.3] s
+#                                            named, cq within 3 sigma
 
 NAME=diagnose
 . tests/shlib.sh
@@ -41,6 +51,39 @@ BSH
 	echo $? >"$tmp/$1.rc"
 }
 
+# case_own NAME TRUTH DIAGNOSE: TRUTH makes the records in $tmp (cd'd),
+# DIAGNOSE (with the rig model) reads them.
+case_own() {
+	printf '%s\n' "$2" >"$tmp/$1.truth.bsh"
+	printf '%s\n%s\n' "$rig" "$3" >"$tmp/$1.bsh"
+	(cd "$tmp" && "$bin" "$1.truth.bsh" >/dev/null 2>"$1.err" && "$bin" "$1.bsh" >"$1.out" 2>>"$1.err"
+	 echo $? >"$1.rc")
+}
+
+exc20='excite harmonic amplitude=20 frequency=131.65 phase_deg=180 off=0.1'
+rot='reference blades=2
+speed rpm=263.3
+excite harmonic amplitude=15 frequency=131.65'
+own_cases() {
+	case_own so "$rig
+extension sensor-offset e=0.03 blade=2
+run name=a duration=0.25 dt=2e-4 record={vs2} out=so15.dat quiet=yes
+$exc20
+run name=b duration=0.25 dt=2e-4 record={vs2} out=so20.dat quiet=yes" "record rig15 file=so15.dat noise=5e-7 seed=7
+record rig20 file=so20.dat noise=5e-7 seed=8
+diagnose record=rig15 holdout_record=rig20 holdout_setup={$exc20} reduce=8 rtol=1e-4 quiet=yes candidates={detuning-mass quadratic-damping sensor-offset}" &
+	case_own fp "$rig
+friction d=6
+run name=truth duration=0.25 dt=2e-4 record={v2} out=fp.dat quiet=yes" "record rig file=fp.dat noise=$noise seed=7
+diagnose fit=0:0.15 reduce=4 rtol=1e-4 quiet=yes candidates={detuning-mass quadratic-damping friction-parameters}" &
+	wait
+	case_own rot "$rot
+extension quadratic-damping cq=5
+run name=truth duration=0.3 dt=2e-4 record={v2} out=rot.dat quiet=yes" "$rot
+record rot file=rot.dat noise=$noise seed=7
+diagnose fit=0:0.2 reduce=4 rtol=1e-4 quiet=yes candidates={detuning-mass quadratic-damping sensor-offset}"
+}
+
 cases() {
 	case_run dm "extension detuning-mass dm=0.003 blade=1" 'set before [compare from=0.15 spectrum=no]
 extend detuning-mass
@@ -52,6 +95,7 @@ puts "heldout_after_m: $after"' &
 	case_run none "" &
 	case_run ke "friction-element stiffness=2600" &
 	wait
+	own_cases
 }
 cases
 
@@ -97,6 +141,21 @@ if ok ke; then
 	check diagnose-outside-catalogue-unexplained "\"$(fig "$o" cause)\" == \"unexplained\""
 	check diagnose-outside-catalogue-above-noise "$(fig "$o" base_holdout_over_noise) > 1.5"
 fi
+
+# named NAME CAUSE PARAM TRUE: the cause, and the parameter within 3 sigma
+named() {
+	o=$tmp/$1.out
+	v=$(fig "$o" "best_$3") se=$(fig "$o" "best_$3_se")
+	summary "$1" "$3 = $v +- $se (true $4)"
+	check "diagnose-$1-named" "\"$(fig "$o" cause)\" == \"$2\""
+	check "diagnose-$1-within-3se" "($v - $4)^2 <= 9 * $se^2 && $se > 0 && $se < 0.2 * $4"
+}
+if ok so; then
+	named so sensor-offset e 0.03
+	check diagnose-so-second-record "\"$(fig "$tmp/so.out" holdout_record)\" == \"rig20\""
+fi
+ok fp && named fp friction-parameters d 6
+ok rot && named rot quadratic-damping cq 5
 
 # Errors: a bad window, an unknown candidate, extend of the core entry.
 printf '%s\nrecord rig file=%s\ndiagnose fit=0.2:0.1\n' "$rig" "$tmp/none.dat" >"$tmp/bad.bsh"

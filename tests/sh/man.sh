@@ -53,9 +53,10 @@ else
 fi
 
 # Rendered text: overstrikes removed, Unicode hyphens and minus signs back
-# to '-', whitespace collapsed.
+# to '-', a word that a line break split at its hyphen joined again,
+# whitespace collapsed.
 mandoc -Tutf8 -O width=1000 man/bladesh.7 |
-	perl -CSD -pe 's/.\x08//g; s/[\x{2010}\x{2011}\x{2212}]/-/g' >"$tmp/rendered"
+	perl -CSD -0pe 's/.\x08//g; s/[\x{2010}\x{2011}\x{2212}]/-/g; s/(\w)-\n +(\w)/$1-$2/g' >"$tmp/rendered"
 norm() { tr -s ' \t\n' '   ' | sed 's/^ //; s/ $//'; }
 
 # section NAME: the lines under the subsection heading NAME (indented by 3)
