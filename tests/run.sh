@@ -89,16 +89,35 @@ run_cases() {
 run_cases tests/golden golden
 [ -d tests/bad-input ] && run_cases tests/bad-input bad
 
+# Shell tests: TEST_JOBS lanes (default 2) each take the next test not yet
+# claimed (mkdir is the lock); the results are counted in name order.
+sh_lane() {
+	for t in tests/sh/*.sh; do
+		[ -f "$t" ] || continue
+		name=${t##*/}
+		name=${name%.sh}
+		want "$name" || continue
+		mkdir "$log/claim-$name" 2>/dev/null || continue
+		timeout "$tmo" sh "$t" >"$log/sh-$name.out" 2>"$log/sh-$name.err"
+		echo $? >"$log/sh-$name.rc"
+	done
+}
+lanes=${TEST_JOBS:-2}
+i=0
+while [ $i -lt "$lanes" ]; do
+	sh_lane &
+	i=$((i + 1))
+done
+wait
 for t in tests/sh/*.sh; do
 	[ -f "$t" ] || continue
 	name=${t##*/}
 	name=${name%.sh}
 	want "$name" || continue
 	out=$log/sh-$name.out
-	timeout "$tmo" sh "$t" >"$out" 2>"$log/sh-$name.err"
-	rc=$?
+	rc=$(cat "$log/sh-$name.rc" 2>/dev/null || echo 127)
 	count "$out"
-	if [ $rc -ne 0 ] && ! grep -aq '^FAIL ' "$out"; then
+	if [ "$rc" -ne 0 ] && ! grep -aq '^FAIL ' "$out"; then
 		echo "FAIL $name: exit status $rc with no failed check"
 		tail -n 5 "$log/sh-$name.err"
 		failed=$((failed + 1))
