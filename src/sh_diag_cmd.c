@@ -824,7 +824,7 @@ static const lfi_cmddef diag_cmds[] = {
 	  "parameters as NAME=VALUE+-SE, RMS on the fit and held-out windows in %, BIC, its difference "
 	  "from the base, F, p, significant, status), then name: value lines: the windows, the "
 	  "criterion, the rule, the noise of each signal and in %, the base model's RMS, the base "
-	  "model's miss in words (decay law, decay rate, frequency, beating, spectral peaks missing, "
+	  "model's miss in words (decay law, decay rate, frequency, amplitude at the end, beating, spectral peaks missing, "
 	  "from the comparison core of compare), the named (best:) or partial (partial:) candidate's "
 	  "values with standard errors and held-out gain, confidence, wall time, and last cause: NAME. "
 	  "Progress goes to standard error unless quiet=yes; Ctrl-C stops it (an error, the model "

@@ -1,10 +1,12 @@
 /* sh_diag_words.c: the base model's miss in words, from the comparison
  * core (bl_compare.h): the decay law of the record's and the model's
- * envelopes, beating in one and not the other, the mean frequency, and
- * spectral peaks of the record that the model lacks (and the reverse). */
+ * envelopes, beating in one and not the other, the mean frequency, the
+ * amplitude at the end (the steady level of a forced run), and spectral
+ * peaks of the record that the model lacks (and the reverse). */
 #include "sh_diag.h"
 #include "bl_compare.h"
 
+#include <math.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -56,6 +58,21 @@ static void envelope_words(const double *t, const double *rec, const double *sim
 	bl_oscill_free(&o[1]);
 }
 
+/* Peak |x| over the last fifth of [from, to], of the record and the model. */
+static void end_words(const double *t, const double *rec, const double *sim, long n, double from, double to,
+		      char *buf, size_t len)
+{
+	double a = 0, b = 0, t0 = to - 0.2 * (to - from);
+	long m = 0;
+	for (long i = 0; i < n; i++)
+		if (t[i] >= t0 && t[i] <= to) {
+			a = fmax(a, fabs(rec[i])), b = fmax(b, fabs(sim[i]));
+			m++;
+		}
+	if (m >= 4 && a > 0 && b > 0 && fabs(a / b - 1) > 0.02)
+		add(buf, len, "amplitude at the end %.4g against %.4g; ", a, b);
+}
+
 /* Peaks of one spectrum missing from the other. */
 static void peak_words(const double *t, const double *rec, const double *sim, long n, char *buf, size_t len)
 {
@@ -90,6 +107,7 @@ void sh_diag_words(const double *t, const double *rec, const double *sim, long n
 {
 	buf[0] = '\0';
 	envelope_words(t, rec, sim, n, from, to, buf, len);
+	end_words(t, rec, sim, n, from, to, buf, len);
 	peak_words(t, rec, sim, n, buf, len);
 	size_t l = strlen(buf);
 	if (l >= 2)

@@ -155,7 +155,11 @@ if ok so; then
 	check diagnose-so-second-record "\"$(fig "$tmp/so.out" holdout_record)\" == \"rig20\""
 fi
 ok fp && named fp friction-parameters d 6
-ok rot && named rot quadratic-damping cq 5
+if ok rot; then
+	named rot quadratic-damping cq 5
+	grep -q '^residual_v2: .*amplitude at the end' "$tmp/rot.out" && pass diagnose-rot-words ||
+		fail diagnose-rot-words "$(grep '^residual_v2' "$tmp/rot.out")"
+fi
 
 # Errors: a bad window, an unknown candidate, extend of the core entry.
 printf '%s\nrecord rig file=%s\ndiagnose fit=0.2:0.1\n' "$rig" "$tmp/none.dat" >"$tmp/bad.bsh"
