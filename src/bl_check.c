@@ -80,11 +80,14 @@ static int check_friction(const bl_friction_def *f, int k, bl_err *e)
 		return bl_fail(e, "friction element %d: spring k_e = %g N/m: must be >= 0", k, f->ke);
 	if (!NONNEG(f->re))
 		return bl_fail(e, "friction element %d: radius r_e = %g m: must be >= 0", k, f->re);
+	/* the user gives the angles in degrees (beta_deg=, delta_deg=): so do the messages */
 	if (!(f->beta > 0 && f->beta < M_PI))
-		return bl_fail(e, "friction element %d: wedge angle beta = %g rad: must be in (0, pi)", k, f->beta);
+		return bl_fail(e, "friction element %d: wedge angle beta = %g deg: must be in (0, 180) deg", k,
+			       f->beta * 180 / M_PI);
 	if (!isfinite(f->delta) || cos(f->delta) < 0 || cos(f->beta + f->delta) < 0)
-		return bl_fail(e, "friction element %d: wedge angle delta = %g rad: must give cos(delta) >= 0 "
-			       "and cos(beta + delta) >= 0 (non-negative normal forces)", k, f->delta);
+		return bl_fail(e, "friction element %d: wedge angles beta = %g deg, delta = %g deg: the normal "
+			       "forces need cos(delta) >= 0 and cos(beta + delta) >= 0, so |delta| <= 90 deg and "
+			       "|beta + delta| <= 90 deg", k, f->beta * 180 / M_PI, f->delta * 180 / M_PI);
 	if (!NONNEG(f->rA))
 		return bl_fail(e, "friction element %d: contact arm r_A = %g m: must be >= 0", k, f->rA);
 	if (!NONNEG(f->rB))
@@ -148,8 +151,9 @@ static int check_excitation(const bl_excitation_def *x, int nblades, bl_err *e)
 		return bl_fail(e, "excitation switch-off t_off = %g s: must be >= 0 (or inf: never)", x->t_off);
 	if (x->kind == BL_EXC_TABLE)
 		return check_table(x, nblades, e);
-	if (!isfinite(x->F0))
-		return bl_fail(e, "excitation amplitude F0 = %g N: must be finite", x->F0);
+	if (!NONNEG(x->F0))
+		return bl_fail(e, "excitation amplitude F0 = %g N: must be >= 0 and finite (phase_deg=180 "
+			       "reverses a harmonic force)", x->F0);
 	if (x->kind == BL_EXC_HARMONIC) {
 		if (!POS(x->freq))
 			return bl_fail(e, "excitation frequency f = %g Hz: must be > 0", x->freq);
