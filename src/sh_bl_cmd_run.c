@@ -137,6 +137,10 @@ static lfi_status run_options(lfi_interp *in, lfi_keys *k, bl_run_opts *o, int n
 	    lfi_keys_int(in, k, "max_steps", 0, &ms))
 		return LFI_ERROR;
 	o->events = ev;
+	if (lfi_keys_has(k, "max_steps") && !(ms >= 1 && ms <= 2000000000LL)) {
+		lfi_keys_error(in, k, "max_steps", "got %lld; must be 1 ... 2000000000 (default 100000000)", ms);
+		return LFI_ERROR;
+	}
 	o->max_steps = (long)ms;
 	if (!(o->t1 > 0) || !isfinite(o->t1)) {
 		lfi_keys_error(in, k, "duration", "got %g; must be > 0", o->t1);
@@ -188,6 +192,17 @@ static lfi_status run_reduction(lfi_interp *in, lfi_keys *k, const bl_system *sy
 	if (K < 0 || K > 100000) {
 		lfi_keys_error(in, k, "reduce", "got %lld; must be 0 (static condensation) ... 100000", K);
 		return LFI_ERROR;
+	}
+	/* more modes than a blade has interior dofs (3 per free node, less the
+	 * shroud's 3) would be cut silently: refuse with the largest K */
+	for (int b = 0; b < sys->nblades; b++) {
+		long long ni = 3LL * sys->blades[b].nnodes - 3;
+		if (K > ni) {
+			lfi_keys_error(in, k, "reduce", "got %lld; blade %d has %lld interior dofs (%d free nodes, "
+				       "the shroud's 3 dofs stay), so K must be 0 ... %lld", K, b + 1, ni,
+				       sys->blades[b].nnodes, ni);
+			return LFI_ERROR;
+		}
 	}
 	bl_err e = { "" };
 	if (!(*red = bl_reduce(sys, (int)K, &e))) {
