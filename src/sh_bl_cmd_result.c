@@ -47,6 +47,22 @@ static lfi_status window(lfi_interp *in, lfi_keys *k, double *from, double *to)
 	return LFI_OK;
 }
 
+/* Refuses a window [from, to] that holds none of run r's samples, naming
+ * the times the run has. */
+static lfi_status window_rows(lfi_interp *in, const sh_run *r, double from, double to)
+{
+	int w = r->nsig + 1;
+	for (long i = 0; i < r->nrows; i++)
+		if (r->data[i * w] >= from && r->data[i * w] <= to)
+			return LFI_OK;
+	if (r->nrows == 0)
+		lfi_error(in, "run %s has no samples", r->name);
+	else
+		lfi_error(in, "run %s has no samples in [%g, %g] s: its samples lie in [%g, %g] s", r->name, from, to,
+			  r->data[0], r->data[(r->nrows - 1) * w]);
+	return LFI_ERROR;
+}
+
 enum { ST_PEAK, ST_MAX, ST_MIN, ST_MEAN, ST_RMS, ST_PTP, ST_TPEAK, ST_N };
 static const char *const stat_names[] = { "peak", "max", "min", "mean", "rms", "ptp", "tpeak" };
 
@@ -91,10 +107,8 @@ static lfi_status stat_common(lfi_interp *in, sh_session *s, lfi_keys *k, sh_run
 	if (!(*r = pick_run(in, s, k)) || lfi_keys_string(in, k, "signal", NULL, &sig) ||
 	    (*c = pick_col(in, k, "signal", *r, sig)) < 0 || window(in, k, &from, &to))
 		return LFI_ERROR;
-	if (compute(*r, *c, from, to, v) == 0) {
-		lfi_error(in, "run %s has no samples in [%g, %g] s", (*r)->name, from, to);
-		return LFI_ERROR;
-	}
+	if (compute(*r, *c, from, to, v) == 0)
+		return window_rows(in, *r, from, to);
 	return LFI_OK;
 }
 
@@ -219,6 +233,9 @@ SH_BL_CMD(sh_cmd_table)
 	sh_run *r = pick_run(in, s, k);
 	if (!r || table_cols(in, k, r, &cols, &nc) || window(in, k, &from, &to) ||
 	    lfi_keys_string(in, k, "out", "-", &out))
+		goto done;
+	/* a window that misses the run would write a bare header: say so instead */
+	if ((lfi_keys_has(k, "from") || lfi_keys_has(k, "to")) && window_rows(in, r, from, to))
 		goto done;
 	sh_afile *f = sh_afile_open(out, err, sizeof err);
 	if (!f) {
