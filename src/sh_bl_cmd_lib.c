@@ -188,16 +188,17 @@ static lfi_status blade_count(lfi_interp *in, lfi_keys *k, int nlen, int nsec, i
 	}
 	int cand[3] = { (int)n, nlen, nsec };
 	const char *who[3] = { "elements", "lengths", "sections" };
-	int got = 0;
+	int got = 0, from = 0;
 	for (int i = 0; i < 3; i++) {
 		if (cand[i] <= 0)
 			continue;
 		if (got && cand[i] != got) {
-			lfi_keys_error(in, k, who[i], "%s gives %d elements, but another key gives %d",
-				       who[i], cand[i], got);
+			lfi_keys_error(in, k, who[i], "%s gives %d elements, but %s gives %d: they must agree",
+				       who[i], cand[i], who[from], got);
 			return LFI_ERROR;
 		}
 		got = cand[i];
+		from = i;
 	}
 	*nel = got ? got : 5;
 	return LFI_OK;

@@ -429,8 +429,12 @@ SH_BL_CMD(sh_cmd_damping)
 		d.kind = BL_DAMP_ALPHABETA;
 		if (lfi_keys_double(in, k, "alpha", 0, &d.alpha) || lfi_keys_double(in, k, "beta", 0, &d.beta))
 			goto out;
-		if (!(d.alpha >= 0) || !(d.beta >= 0)) {
-			lfi_keys_error(in, k, d.alpha >= 0 ? "beta" : "alpha", "alpha and beta must be >= 0");
+		if (!(d.alpha >= 0) || !isfinite(d.alpha)) {
+			lfi_keys_error(in, k, "alpha", "got %g; must be >= 0 (1/s)", d.alpha);
+			goto out;
+		}
+		if (!(d.beta >= 0) || !isfinite(d.beta)) {
+			lfi_keys_error(in, k, "beta", "got %g; must be >= 0 (s)", d.beta);
 			goto out;
 		}
 	}
