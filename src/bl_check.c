@@ -195,7 +195,45 @@ static int check_count(const bl_model *m, bl_err *e)
 	return 0;
 }
 
-int bl_model_check(const bl_model *m, bl_err *e)
+/* Requests too large to compute are refused here, with an estimate, before
+ * any memory is taken: the assembled system and the solver take about
+ * SYS_BYTES_PER_DOF per degree of freedom (measured: 350 MB for a ring of
+ * 1000 blades of 100 elements, 300001 dofs), and damping ratio= solves a
+ * dense eigenproblem of each blade (five n x n matrices, O(n^3) work: about
+ * 2 s at n = 900, 30 s at n = 1800 with the reference BLAS). */
+#define SYS_BYTES_PER_DOF 1200.0
+#define SYS_BYTES_MAX 4e9
+#define RAYLEIGH_DOFS_MAX 1500
+static int check_size(const bl_model *m, bl_err *e)
+{
+	double dofs = m->nfric;
+	for (int j = 0; j < m->nblades; j++)
+		dofs += 3.0 * m->blades[j].nel;
+	if (dofs * SYS_BYTES_PER_DOF > SYS_BYTES_MAX)
+		return bl_fail(e, "model of %d blades: %.3g degrees of freedom need about %.3g GB to assemble and "
+			       "integrate: too large (the limit is %.0f GB, about %.3g dofs); use fewer blades or "
+			       "elements", m->nblades, dofs, dofs * SYS_BYTES_PER_DOF / 1e9, SYS_BYTES_MAX / 1e9,
+			       SYS_BYTES_MAX / SYS_BYTES_PER_DOF);
+	return 0;
+}
+
+static int check_rayleigh(const bl_model *m, bl_err *e)
+{
+	if (m->damping.kind != BL_DAMP_RATIO)
+		return 0;
+	for (int j = 0; j < m->nblades; j++) {
+		double n = 3.0 * m->blades[j].nel;
+		if (n > RAYLEIGH_DOFS_MAX)
+			return bl_fail(e, "blade %d: %d elements, %.0f dofs: damping ratio= needs the blade's modes from a "
+				       "dense eigensolver, about %.3g GB and roughly %.2g s (2 s at 300 elements, growing "
+				       "as the cube): too large (the limit is %d elements); use fewer elements or damping "
+				       "alpha=A beta=B", j + 1, m->blades[j].nel, n, 5 * n * n * 8 / 1e9,
+				       2 * pow(n / 900, 3), RAYLEIGH_DOFS_MAX / 3);
+	}
+	return 0;
+}
+
+int bl_model_check_params(const bl_model *m, bl_err *e)
 {
 	if (!m)
 		return bl_fail(e, "no model");
@@ -215,11 +253,16 @@ int bl_model_check(const bl_model *m, bl_err *e)
 	for (int k = 0; k < m->nfric; k++)
 		if (check_friction(&m->fric[k], k + 1, e))
 			return -1;
-	if (check_damping(&m->damping, e))
+	if (check_damping(&m->damping, e) || check_size(m, e))
 		return -1;
 	if (!NONNEG(m->rpm))
 		return bl_fail(e, "speed n = %g rpm: must be >= 0", m->rpm);
 	if (!(m->pitch > 0 && m->pitch <= 2 * M_PI))
 		return bl_fail(e, "blade pitch = %g rad: must be in (0, 2 pi]", m->pitch);
 	return check_excitation(&m->exc, m->nblades, e);
+}
+
+int bl_model_check(const bl_model *m, bl_err *e)
+{
+	return bl_model_check_params(m, e) || check_rayleigh(m, e) ? -1 : 0;
 }

@@ -133,6 +133,11 @@ int bl_model_check(const bl_model *m, bl_err *e);
  * all it points to and outlives the model. Dof ordering: bl_system.h.
  * Damping BL_DAMP_RATIO: alpha, beta of each blade from its own two lowest
  * bending modes at rest with shroud (bl_system.alpha, beta). */
+/* bl_model_check without the cost of damping ratio= (a dense eigensolution
+ * of each blade, refused when too large): the commands that change one part
+ * of a model check it with this, the assembly with bl_model_check. Both
+ * refuse a model whose assembly would take too much memory. */
+int bl_model_check_params(const bl_model *m, bl_err *e);
 bl_system *bl_assemble(const bl_model *m, bl_err *e);
 
 /* ---- modal analysis (friction off: contacts ignored, springs k_e kept) ---- */

@@ -227,7 +227,7 @@ SH_BL_CMD(sh_cmd_excite)
 	bl_excitation_def old = s->model->exc;
 	s->model->exc = x;
 	bl_err e = { "" };
-	if (bl_model_check(s->model, &e)) {
+	if (bl_model_check_params(s->model, &e)) {
 		s->model->exc = old;
 		free(x.tab_t);
 		free(x.tab_f);

@@ -55,7 +55,8 @@ SH_BL_CMD(sh_cmd_reference)
 	}
 	bl_err e = { "" };
 	bl_model *m = bl_model_reference((int)nb, ring, (int)nel, &e);
-	if (!m) {
+	if (!m || bl_model_check_params(m, &e)) { /* too large: refused here, not at run */
+		bl_model_free(m);
 		lfi_error(in, "%s", e.msg);
 		goto out;
 	}
@@ -176,6 +177,17 @@ SH_BL_CMD(sh_cmd_row)
 	bl_model *m = row_model(in, s, names, nn, (int)count, ring, pitch * DEG);
 	if (!m)
 		goto out;
+	bl_err e = { "" };
+	if (bl_model_check_params(m, &e)) { /* too large: refused here, not at run */
+		if (m->exc.kind == BL_EXC_TABLE) { /* the table goes back to the old model */
+			s->model->exc = m->exc;
+			m->exc.tab_t = m->exc.tab_f = NULL;
+			m->exc.ntab = 0;
+		}
+		bl_model_free(m);
+		lfi_error(in, "%s", e.msg);
+		goto out;
+	}
 	bl_model_free(s->model);
 	s->model = m;
 	s->have_model = 1;
@@ -279,7 +291,7 @@ SH_BL_CMD(sh_cmd_friction_element)
 		if (fe_apply(in, k, &m->fric[i]))
 			goto out;
 	bl_err e = { "" };
-	if (bl_model_check(m, &e)) {
+	if (bl_model_check_params(m, &e)) {
 		lfi_error(in, "%s", e.msg);
 		goto out;
 	}
@@ -438,7 +450,14 @@ SH_BL_CMD(sh_cmd_damping)
 			goto out;
 		}
 	}
+	bl_damping_def was = s->model->damping;
 	s->model->damping = d;
+	bl_err e = { "" };
+	if (bl_model_check(s->model, &e)) {
+		s->model->damping = was;
+		lfi_error(in, "%s", e.msg);
+		goto out;
+	}
 	st = LFI_OK;
 out:
 	lfi_keys_free(k);
