@@ -259,11 +259,45 @@ static int check_opts(const bl_run_opts *o, bl_err *e)
 	return 0;
 }
 
+/* Names state component k (k < n: displacement of dof k, else its
+ * velocity) as the signal that records it: v2 / vdot2 for blade 2's shroud,
+ * phi2_3 for node 3, ve1 for friction element 1; other dofs (modal
+ * coordinates of a reduction, sliders) by number. */
+static void state_name(const bl_system *s, int64_t k, char *buf, size_t len)
+{
+	int64_t n = s->n, d = k % n;
+	const char *dot = k < n ? "" : "dot";
+	static const char *const comp[] = { "v", "psi", "phi" };
+	static const char *const disp[] = { "displacement v", "slope psi", "twist phi" };
+	static const char *const rate[] = { "velocity dv/dt", "rate dpsi/dt", "rate dphi/dt" };
+	for (int b = 0; b < s->nblades; b++) {
+		const bl_blade_dofs *bd = &s->blades[b];
+		if (d < bd->first || d >= bd->first + 3 * (int64_t)bd->nnodes)
+			continue;
+		int node = (int)((d - bd->first) / 3) + 1, c = (int)((d - bd->first) % 3);
+		if (node == bd->nnodes)
+			snprintf(buf, len, "%s%s%d (the %s at the shroud of blade %d, dof %lld)", comp[c], dot,
+				 b + 1, k < n ? disp[c] : rate[c], b + 1, (long long)d);
+		else
+			snprintf(buf, len, "%s%s%d_%d (the %s at node %d of blade %d, dof %lld)", comp[c], dot,
+				 b + 1, node, k < n ? disp[c] : rate[c], node, b + 1, (long long)d);
+		return;
+	}
+	const char *what = k < n ? "displacement" : "velocity";
+	for (int e = 0; e < s->nelements; e++)
+		if (s->element_dof[e] == d) {
+			snprintf(buf, len, "the %s of ve%d (friction element %d, dof %lld)", what, e + 1, e + 1,
+				 (long long)d);
+			return;
+		}
+	snprintf(buf, len, "the %s of dof %lld", what, (long long)d);
+}
+
 /* text for a failure: the time and the dof */
 static void fail_text(drv *d, bl_err *e, double t)
 {
 	bl_ode *ode = d->r.ode;
-	int64_t n = ode->n, k;
+	int64_t k;
 	char why[512];
 	snprintf(why, sizeof why, "%.300s", e ? e->msg : "");
 	d->res->status = BL_RUN_FAILED;
@@ -272,20 +306,49 @@ static void fail_text(drv *d, bl_err *e, double t)
 		size_t l = strlen(why);
 		snprintf(why + l, sizeof why - l, "; %.200s", d->r.sunmsg);
 	}
+	char name[200];
 	if (ode->bad_idx >= 0) {
 		k = ode->bad_idx;
 		d->res->bad_dof = k;
-		bl_fail(e, "not finite at t = %.9g s: the %s of dof %lld or its rate (%s)", ode->bad_t,
-			 k < n ? "displacement" : "velocity", (long long)(k % n), why);
+		state_name(ode->s, k, name, sizeof name);
+		bl_fail(e, "not finite at t = %.9g s: %s or its rate (%s)", ode->bad_t, name, why);
 		return;
 	}
 	k = d->st->worst(&d->r);
 	d->res->bad_dof = -1;
-	if (k >= 0)
-		bl_fail(e, "solver failure at t = %.9g s: %s; largest local error in the %s of dof %lld",
-			 t, why, k < n ? "displacement" : "velocity", (long long)(k % n));
-	else
+	if (k >= 0) {
+		state_name(ode->s, k, name, sizeof name);
+		bl_fail(e, "solver failure at t = %.9g s: %s; largest local error in %s", t, why, name);
+	} else
 		bl_fail(e, "solver failure at t = %.9g s: %s", t, why);
+}
+
+/* A displacement or rotation beyond BL_DIVERGED (m or rad) is a diverging
+ * run, not a vibration: the model is linear for small vibrations of blades
+ * a fraction of a metre long. Left alone, such a run ends "done" with
+ * values of 1e23 m. */
+#define BL_DIVERGED 1e3
+
+/* Fails the run if the state y (at t) has diverged; 0 if not. */
+static int check_diverged(drv *d, double t, bl_err *e)
+{
+	const double *y = N_VGetArrayPointer(d->r.y);
+	int64_t n = d->r.n, k = -1;
+	double big = 0;
+	for (int64_t j = 0; j < n; j++)
+		if (fabs(y[j]) > big) {
+			big = fabs(y[j]);
+			k = j;
+		}
+	if (!(big > BL_DIVERGED) || k < 0)
+		return 0;
+	char name[200];
+	state_name(d->r.ode->s, k, name, sizeof name);
+	d->res->status = BL_RUN_FAILED;
+	d->res->t_fail = t;
+	d->res->bad_dof = k;
+	return bl_fail(e, "diverging at t = %.9g s: %s = %.6g, beyond %g (m or rad; the model is for small "
+		       "vibrations)", t, name, y[k], BL_DIVERGED);
 }
 
 /* integrate piece by piece; returns 0, 1 (stopped) or -1 (failure) */
@@ -329,10 +392,12 @@ static int run_pieces(drv *d, const double *y0, bl_err *e)
 			t = (f == BLI_STEP_TSTOP) ? tb : tr;
 			d->res->t_end = t;
 			if (st > 0) { d->res->status = BL_RUN_STOPPED; return 1; }
+			if (check_diverged(d, t, e))
+				return -1;
 			bl_stats now;
 			fill_stats(d, &now);
 			if (now.steps > max_steps) {
-				bl_fail(e, "more than %ld steps", max_steps);
+				bl_fail(e, "more than max_steps = %ld steps", max_steps);
 				fail_text(d, e, t);
 				return -1;
 			}
