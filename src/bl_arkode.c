@@ -4,6 +4,7 @@
  * balance are appended to the state, y = [q; u; W; D_visc; D_fric], with an
  * absolute tolerance so large that they take no part in the error test.
  */
+#include <stdio.h>
 #include "bl_step.h"
 #include <arkode/arkode_erkstep.h>
 #include <nvector/nvector_serial.h>
@@ -94,6 +95,12 @@ static int ark_step(bli_run *r, double *t, bl_err *e)
 	if (f == ARK_TSTOP_RETURN) return BLI_STEP_TSTOP;
 	if (f >= 0) return BLI_STEP_OK;
 	ERKStepGetCurrentTime(r->mem, t);
+	/* ERKStep reports these without a message: give the reason CVODES would */
+	if (!r->sunmsg[0] && (f == ARK_ERR_FAILURE || f == ARK_TOO_MUCH_WORK || f == ARK_TOO_MUCH_ACC))
+		snprintf(r->sunmsg, sizeof r->sunmsg, "ARKODE: %s",
+			 f == ARK_ERR_FAILURE ? "the error test failed repeatedly or with |h| = hmin" :
+			 f == ARK_TOO_MUCH_WORK ? "too many internal steps before the output time" :
+						  "the tolerances are too small for the machine precision");
 	return bli_sun_fail(e, "ARKODE BS23 step", f, ark_flag_name);
 }
 
