@@ -57,6 +57,9 @@ static lfi_status window_rows(lfi_interp *in, const sh_run *r, double from, doub
 			return LFI_OK;
 	if (r->nrows == 0)
 		lfi_error(in, "run %s has no samples", r->name);
+	else if (r->nrows == 1)
+		lfi_error(in, "run %s has no samples in [%g, %g] s: its one sample is at t = %g s", r->name, from, to,
+			  r->data[0]);
 	else
 		lfi_error(in, "run %s has no samples in [%g, %g] s: its samples lie in [%g, %g] s", r->name, from, to,
 			  r->data[0], r->data[(r->nrows - 1) * w]);

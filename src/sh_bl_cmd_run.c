@@ -255,7 +255,8 @@ static lfi_status run_integrate(lfi_interp *in, sh_session *s, lfi_keys *k, cons
 		lfi_error(in, "run %s: out of memory after %ld samples (t = %g s); the samples so far are kept", r->name, r->nrows, r->res.t_end);
 		st = LFI_ERROR;
 	} else if (rc != 0) {
-		lfi_error(in, "run %s failed: %s; the %ld samples up to t = %g s are kept", r->name, e.msg, r->nrows, r->res.t_end);
+		lfi_error(in, "run %s failed: %s; the %ld sample%s up to t = %g s %s kept", r->name, e.msg, r->nrows,
+			  r->nrows == 1 ? "" : "s", r->res.t_end, r->nrows == 1 ? "is" : "are");
 		st = LFI_ERROR;
 	} else if (r->res.status == BL_RUN_STOPPED || r->res.status == BL_RUN_INTERRUPTED) {
 		lfi_error(in, "run %s interrupted at t = %g s; the %ld samples so far are kept", r->name, r->res.t_end, r->nrows);
