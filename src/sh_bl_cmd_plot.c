@@ -9,6 +9,7 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -239,7 +240,8 @@ static lfi_status run_gnuplot(lfi_interp *in, const plot_spec *p, const char *te
 		snprintf(tmp, n, "%s.tmp%ld", p->png, (long)getpid());
 	}
 	fflush(stdout);
-	FILE *gp = popen(p->png ? "gnuplot" : "gnuplot -persist", "w");
+	/* gnuplot's own output never reaches stdout, which carries data only */
+	FILE *gp = popen(p->png ? "gnuplot >&2" : "gnuplot -persist >&2", "w");
 	if (!gp) {
 		lfi_error(in, "cannot start gnuplot: %s", strerror(errno));
 		free(tmp);
@@ -260,6 +262,35 @@ static lfi_status run_gnuplot(lfi_interp *in, const plot_spec *p, const char *te
 		unlink(tmp);
 	free(tmp);
 	return st;
+}
+
+/* A PNG that cannot be written is refused before gnuplot runs (at the key,
+ * like out= elsewhere): gnuplot itself, when it cannot open its output,
+ * prints a message naming its temporary file and draws to its stdout. */
+static lfi_status png_writable(lfi_interp *in, lfi_keys *k, const char *png)
+{
+	struct stat sb;
+	if (stat(png, &sb) == 0 && S_ISDIR(sb.st_mode)) {
+		lfi_keys_error(in, k, "png", "cannot write '%s': %s", png, strerror(EISDIR));
+		return LFI_ERROR;
+	}
+	size_t n = strlen(png) + 16;
+	char *tmp = malloc(n);
+	if (!tmp) {
+		lfi_error(in, "out of memory");
+		return LFI_ERROR;
+	}
+	snprintf(tmp, n, "%s.tmp.XXXXXX", png);
+	int fd = mkstemp(tmp);
+	if (fd < 0) {
+		lfi_keys_error(in, k, "png", "cannot write '%s': %s", png, strerror(errno));
+		free(tmp);
+		return LFI_ERROR;
+	}
+	close(fd);
+	unlink(tmp);
+	free(tmp);
+	return LFI_OK;
 }
 
 static void plot_free(plot_spec *p)
@@ -293,6 +324,8 @@ SH_BL_CMD(sh_cmd_plot)
 		lfi_keys_error(in, k, "size", "got '%s'; expected WxH in pixels, e.g. 1000x600", p.size);
 		goto out;
 	}
+	if (p.png && png_writable(in, k, p.png))
+		goto out;
 	if (p.png)
 		snprintf(term, sizeof term, "pngcairo size %d,%d", w, h);
 	else
