@@ -27,6 +27,13 @@ sh_afile *sh_afile_open(const char *path, char *err, size_t errlen)
 		f->fp = stdout;
 		return f;
 	}
+	/* a directory would only fail at the rename, after the work */
+	struct stat sb;
+	if (stat(path, &sb) == 0 && S_ISDIR(sb.st_mode)) {
+		snprintf(err, errlen, "cannot write '%s': %s", path, strerror(EISDIR));
+		free(f);
+		return NULL;
+	}
 	size_t n = strlen(path) + 32;
 	f->path = strdup(path);
 	f->tmp = malloc(n);
