@@ -4,7 +4,8 @@
  *   pulses:   F0 for t in [k T + delay, k T + delay + tau), k = 0, 1, ...
  *   table:    linear interpolation in (t_i, F_i), 0 outside [t_0, t_last)
  * and every force is 0 for t >= t_off. Pulse edges, the ends of a table and
- * t_off are discontinuities: an integrator stops and restarts there.
+ * t_off are discontinuities, and the table's knots kinks: an integrator
+ * stops and restarts there.
  */
 #include "bl_system.h"
 #include "bl_integrate.h"
@@ -112,11 +113,20 @@ double bl_force_next_edge(const bl_force *f, double t)
 		e = pulse_next_edge(f, t);
 		break;
 	case BL_FORCE_TABLE:
-		if (f->ntab > 0) {
-			if (f->tab_t[0] > t)
+		/* every knot is a kink of the interpolated force: stopping there
+		 * keeps a solver at rest from stepping over a short pulse of the
+		 * table unseen (it did: 15 N for 0.1 ms gave a peak of 0) */
+		if (f->ntab > 0 && f->tab_t[f->ntab - 1] > t) {
+			int lo = 0, hi = f->ntab - 1;  /* the first knot > t is in (lo, hi] */
+			if (f->tab_t[0] > t) {
 				e = f->tab_t[0];
-			else if (f->tab_t[f->ntab - 1] > t)
-				e = f->tab_t[f->ntab - 1];
+				break;
+			}
+			while (hi - lo > 1) {
+				int mid = (lo + hi) / 2;
+				if (f->tab_t[mid] > t) hi = mid; else lo = mid;
+			}
+			e = f->tab_t[hi];
 		}
 		break;
 	}

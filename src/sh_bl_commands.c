@@ -97,7 +97,7 @@ static const sh_bl_cmd table[] = {
 	  "[k T, k T + tau), delayed by pitch / omega0 on each next blade (or by delay=). table: "
 	  "rows 't F' read from a file (linear interpolation, 0 outside), on every blade or on blade "
 	  "B. off= switches the force off at that time (free decay). The integrator stops and "
-	  "restarts at every pulse edge and at the switch-off.",
+	  "restarts at every pulse edge, at every row of a table and at the switch-off.",
 	  KEYS("amplitude", "frequency", "phase_deg", "period", "width", "delay", "off", "file", "blade") },
 	{ "show", sh_cmd_show, "show",
 	  "Prints what is defined, as name: value lines: the library (materials, sections, shrouds, "

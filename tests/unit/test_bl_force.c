@@ -67,6 +67,7 @@ int main(void)
 	tlib_close(bl_force_eval(&f, 0.3), 1.0, 1e-14, 0, "table: interpolates 2");
 	CHECK(bl_force_eval(&f, 0.4) == 0.0, "table: 0 from the last sample on");
 	tlib_close(bl_force_next_edge(&f, 0.0), 0.1, 0, 0, "table: start is an edge");
-	tlib_close(bl_force_next_edge(&f, 0.1), 0.4, 0, 0, "table: end is an edge");
+	tlib_close(bl_force_next_edge(&f, 0.1), 0.2, 0, 0, "table: a knot (a kink) is an edge");
+	tlib_close(bl_force_next_edge(&f, 0.2), 0.4, 0, 0, "table: end is an edge");
 	return tlib_done();
 }
