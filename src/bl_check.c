@@ -225,7 +225,7 @@ static int check_rayleigh(const bl_model *m, bl_err *e)
 		double n = 3.0 * m->blades[j].nel;
 		if (n > RAYLEIGH_DOFS_MAX)
 			return bl_fail(e, "blade %d: %d elements, %.0f dofs: damping ratio= needs the blade's modes from a "
-				       "dense eigensolver, about %.3g GB and roughly %.2g s (2 s at 300 elements, growing "
+				       "dense eigensolver, about %.3g GB and roughly %.0f s (2 s at 300 elements, growing "
 				       "as the cube): too large (the limit is %d elements); use fewer elements or damping "
 				       "alpha=A beta=B", j + 1, m->blades[j].nel, n, 5 * n * n * 8 / 1e9,
 				       2 * pow(n / 900, 3), RAYLEIGH_DOFS_MAX / 3);
