@@ -1,0 +1,1 @@
+"$BLADESH" --c "puts a"

@@ -1,0 +1,1 @@
+printf "puts \"\\377\"\n" | "$BLADESH" -

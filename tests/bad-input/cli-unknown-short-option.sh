@@ -1,0 +1,1 @@
+"$BLADESH" -x script.bsh

@@ -1,0 +1,1 @@
+"$BLADESH" no-such-script.bsh first second

@@ -1,0 +1,3 @@
+proc helper {} {
+    expr {1 / 0}
+}
