@@ -97,7 +97,7 @@ static const sh_bl_cmd table[] = {
 	  "[k T, k T + tau), delayed by pitch / omega0 on each next blade (or by delay=). table: "
 	  "rows 't F' read from a file (linear interpolation, 0 outside), on every blade or on blade "
 	  "B. off= switches the force off at that time (free decay). The integrator stops and "
-	  "restarts at every pulse edge and at the switch-off.",
+	  "restarts at every pulse edge, at every row of a table and at the switch-off.",
 	  KEYS("amplitude", "frequency", "phase_deg", "period", "width", "delay", "off", "file", "blade") },
 	{ "show", sh_cmd_show, "show",
 	  "Prints what is defined, as name: value lines: the library (materials, sections, shrouds, "
@@ -141,7 +141,9 @@ static const sh_bl_cmd table[] = {
 	  "The run is kept under NAME (default run1, run2, ...) for table, stat, stats and plot, and is "
 	  "written as columns to standard output with out=- or to a file with out=PATH (atomically). "
 	  "Solver statistics go to standard error (unless quiet=yes) and are kept for 'runs'. A solver "
-	  "failure is an error that names the time and the reason; the samples up to it are kept. "
+	  "failure is an error that names the time, the reason and the worst state component "
+	  "(as its signal, e.g. psidot1_4); so is a diverging run, with a displacement or rotation "
+	  "beyond 1e3 m or rad, and max_steps= (default 1e8) reached. The samples up to it are kept. "
 	  "Ctrl-C stops the run and keeps what was computed.\n\n"
 	  "reduce=K integrates a Craig-Bampton reduction of the model instead: each blade keeps its "
 	  "shroud node physical and its K lowest fixed-interface modes (K = 0 is static "
