@@ -38,7 +38,7 @@ static lfi_status rec_map(lfi_interp *in, lfi_keys *k, sh_meas_rec *r)
 		return LFI_ERROR;
 	lfi_status st = LFI_ERROR;
 	if (map && (n == 0 || n % 2)) {
-		lfi_keys_error(in, k, "map", "expected pairs COLUMN SIGNAL, got %d words", n);
+		lfi_keys_error(in, k, "map", "expected pairs COLUMN SIGNAL, got %d word%s", n, n == 1 ? "" : "s");
 		goto out;
 	}
 	int np = map ? n / 2 : r->rec->ncol - 1;

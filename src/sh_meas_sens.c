@@ -69,7 +69,9 @@ static lfi_status sens_times(sens *c, lfi_keys *k, sh_meas *m)
 	    lfi_keys_string(c->in, k, "signals", NULL, &list))
 		return LFI_ERROR;
 	if (!(dur > 0 && dt > 0 && dur / dt < 1e8 && dur / dt >= 2)) {
-		lfi_keys_error(c->in, k, "dt", "duration %g s at dt %g s: need 2 ... 1e8 samples", dur, dt);
+		double n = dt > 0 ? dur / dt + 1 : INFINITY;
+		lfi_keys_error(c->in, k, "dt", "duration %g s at dt %g s is %.3g samples (%.3g bytes for each signal and "
+			       "parameter); allowed 2 ... 1e8 samples", dur, dt, n, 8 * n);
 		return LFI_ERROR;
 	}
 	c->n = (long)floor(dur / dt + 1e-9) + 1;
