@@ -13,7 +13,9 @@
  *   [0 I; -K/w^2 -G/w] z = mu [I 0; 0 M] z,   lambda = w mu,
  * by LAPACK dggev; the eigenvalues with Im lambda > 0 are the modes,
  * f = Im lambda / 2 pi; a double eigenvalue 0 (a free element, k_e = 0)
- * is one mode at 0 Hz; other real eigenvalues (divergence) are not reported.
+ * is one mode at 0 Hz; a real eigenvalue lambda > 0 (divergence, growth
+ * e^(lambda t)) is reported as the negative frequency -lambda / 2 pi, as the
+ * symmetric case reports its own divergence (there lambda = sqrt(-omega^2)).
  * Shapes: q part, scaled so that x^H M x = 1 and its largest entry is real,
  * then the real part is stored.
  *
@@ -248,6 +250,11 @@ static bl_modes *modal_qz(const bl_system *s, int nm, bl_err *e)
 			cnt++;
 		} else if (ai[j] == 0 && fabs(ar[j] / be[j]) < 1e-7 && nzero++ % 2 == 0) {
 			ev[cnt].im = 0;
+			ev[cnt].col = j;
+			ev[cnt].real = 1;
+			cnt++;
+		} else if (ai[j] == 0 && ar[j] / be[j] >= 1e-7) {   /* divergence */
+			ev[cnt].im = -w * ar[j] / be[j];
 			ev[cnt].col = j;
 			ev[cnt].real = 1;
 			cnt++;

@@ -213,6 +213,12 @@ SH_BL_CMD(sh_cmd_modes)
 		lfi_error(in, "%s", e.msg);
 		goto out;
 	}
+	int nneg = 0;
+	for (int i = 0; i < md->n; i++)
+		nneg += md->freq_hz[i] < 0;
+	if (nneg)
+		fprintf(stderr, "modes: %d mode%s diverge%s at %g rpm (negative frequency: -growth rate / 2pi)\n", nneg,
+			nneg == 1 ? "" : "s", nneg == 1 ? "s" : "", rpm);
 	if (modes_output(in, k, md, rpm) == LFI_OK && shapes_output(in, k, sys, m, md) == LFI_OK)
 		st = modes_result(in, md);
 out:

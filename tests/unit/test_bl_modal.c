@@ -79,6 +79,36 @@ static void test_two_dof(void)
 	bl_csc_free(s.B);
 }
 
+/* K indefinite (k1 < 0, divergence), G = [0 g; -g 0]: with q = e^(lambda t),
+ * lambda^4 + (k1 + k2 + g^2) lambda^2 + k1 k2 = 0 has one root lambda^2 > 0
+ * (growth rate lambda, reported as the frequency -lambda / 2 pi) and one
+ * lambda^2 = -w^2 < 0 (an oscillation at w). */
+static void test_divergent(void)
+{
+	double k1 = -4.0e4, k2 = 9.0e4, g = 150.0;
+	double Md[4] = {1, 0, 0, 1}, Kd[4] = {k1, 0, 0, k2}, Gd[4] = {0, -g, g, 0}, Z[4] = {0};
+	bl_system s;
+	memset(&s, 0, sizeof s);
+	s.n = 2;
+	s.M = dense2csc(2, Md);
+	s.K = dense2csc(2, Kd);
+	s.G = dense2csc(2, Gd);
+	s.B = dense2csc(2, Z);
+	bl_err e;
+	bl_modes *md = bl_modal(&s, 2, 1, &e);
+	double b = k1 + k2 + g * g, disc = sqrt(b * b - 4 * k1 * k2);
+	double lam = sqrt((disc - b) / 2), w = sqrt((b + disc) / 2);
+	if (tlib_check(md && md->n == 2, "divergent 2-dof gyroscopic: two modes", "%s", md ? "" : e.msg)) {
+		tlib_close(md->freq_hz[0], -lam / (2 * M_PI), 1e-9, 0, "divergent 2-dof: growth rate as -lambda / 2 pi first");
+		tlib_close(md->freq_hz[1], w / (2 * M_PI), 1e-9, 0, "divergent 2-dof: the oscillating root");
+	}
+	bl_modes_free(md);
+	bl_csc_free(s.M);
+	bl_csc_free(s.K);
+	bl_csc_free(s.G);
+	bl_csc_free(s.B);
+}
+
 static void test_reference(void)
 {
 	bl_err e;
@@ -283,6 +313,7 @@ int main(void)
 	test_free_elements();
 	test_methods();
 	test_two_dof();
+	test_divergent();
 	test_reference();
 	test_southwell();
 	test_orthonormal();
