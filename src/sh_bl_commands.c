@@ -108,7 +108,8 @@ static const sh_bl_cmd table[] = {
 	  NULL },
 	{ "signals", sh_cmd_signals, "signals",
 	  "Lists the signals of the current model that run can record, with their units: vB psiB "
-	  "phiB (the shroud of blade B), vB_N (node N of blade B), vdotB and the other velocities, "
+	  "phiB (the shroud of blade B), vsB (what its sensor reads, v + e phi with the sensor-offset "
+	  "extension), vB_N (node N of blade B), vdotB and the other velocities, "
 	  "veK (friction element K), slipAK slipBK ftAK ftBK nAK nBK (slip velocity, friction force "
 	  "and normal force at contacts A and B of element K), forceB (excitation of blade B), and "
 	  "the energies ekin epot work visc fric balance.",
