@@ -4,6 +4,7 @@
  * estimated from the share of the file read so far and checked against a
  * limit before it is spent. */
 #include "bl_record.h"
+#include "bl_fstamp.h"
 
 #include <ctype.h>
 #include <errno.h>
@@ -11,7 +12,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
 
 void bl_record_opts_default(bl_record_opts *o)
 {
@@ -186,8 +186,10 @@ static int find_time(bl_record *r, const bl_record_opts *o, bl_err *e)
 	return 0;
 }
 
-/* Reads the lines of fp into r. */
-static int read_lines(bl_record *r, FILE *fp, const bl_record_opts *o, double fsize, bl_err *e)
+/* Reads the lines of fp into r; *line is the last line read, *nread the
+ * bytes. */
+static int read_lines(bl_record *r, FILE *fp, const bl_record_opts *o, double fsize, long *lastline,
+		      long long *nread, bl_err *e)
 {
 	char *buf = NULL, *hdr = NULL;
 	size_t bufsz = 0;
@@ -199,6 +201,8 @@ static int read_lines(bl_record *r, FILE *fp, const bl_record_opts *o, double fs
 	ssize_t len;
 	while ((len = getline(&buf, &bufsz, fp)) >= 0) {
 		line++;
+		*lastline = line;
+		*nread += len;
 		if (len > 0 && buf[len - 1] == '\n')
 			buf[--len] = '\0';
 		if (memchr(buf, '\0', (size_t)len)) {
@@ -256,15 +260,6 @@ static int read_lines(bl_record *r, FILE *fp, const bl_record_opts *o, double fs
 		bl_fail(e, "%s:%ld: read error: %s", r->path, line + 1, strerror(errno));
 		goto out;
 	}
-	if (!r->col) {
-		bl_fail(e, "%s:%ld: no data lines: expected a '#' header and at least %ld samples", r->path, line,
-			o->min_samples);
-		goto out;
-	}
-	if (r->n < o->min_samples) {
-		bl_fail(e, "%s:%ld: %ld samples: too few, at least %ld needed", r->path, line, r->n, o->min_samples);
-		goto out;
-	}
 	rc = 0;
 out:
 	free(f);
@@ -273,30 +268,67 @@ out:
 	return rc;
 }
 
-bl_record *bl_record_read(const char *path, const bl_record_opts *o, bl_err *e)
+/* After the last line: enough samples? */
+static int check_count(const bl_record *r, const bl_record_opts *o, long line, bl_err *e)
 {
-	bl_record_opts d;
-	if (!o) {
-		bl_record_opts_default(&d);
-		o = &d;
-	}
+	if (!r->col)
+		return bl_fail(e, "%s:%ld: no data lines: expected a '#' header and at least %ld samples", r->path,
+			       line, o->min_samples);
+	if (r->n < o->min_samples)
+		return bl_fail(e, "%s:%ld: %ld samples: too few, at least %ld needed", r->path, line, r->n,
+			       o->min_samples);
+	return 0;
+}
+
+/* A new record named path, or NULL with e set. */
+static bl_record *record_new(const char *path, bl_err *e)
+{
 	bl_record *r = calloc(1, sizeof *r);
 	if (!r || !(r->path = strdup(path))) {
 		free(r);
 		bl_fail(e, "%s: out of memory", path);
 		return NULL;
 	}
-	FILE *fp = fopen(path, "r");
-	if (!fp) {
+	return r;
+}
+
+bl_record *bl_record_read_stream(FILE *fp, const char *path, const bl_record_opts *o, bl_err *e)
+{
+	bl_record_opts d;
+	if (!o) {
+		bl_record_opts_default(&d);
+		o = &d;
+	}
+	bl_fstamp st;
+	if (bl_fstamp_take(fp, &st)) {
 		bl_fail(e, "%s:0: cannot read: %s", path, strerror(errno));
+		return NULL;
+	}
+	bl_record *r = record_new(path, e);
+	if (!r)
+		return NULL;
+	double fsize = st.regular ? (double)st.st.st_size : 0;
+	long line = 0;
+	long long nread = 0;
+	if (read_lines(r, fp, o, fsize, &line, &nread, e) || bl_fstamp_check(fp, path, &st, nread, line, e) ||
+	    check_count(r, o, line, e)) {
 		bl_record_free(r);
 		return NULL;
 	}
-	struct stat st;
-	double fsize = fstat(fileno(fp), &st) == 0 ? (double)st.st_size : 0;
-	int rc = read_lines(r, fp, o, fsize, e);
-	fclose(fp);
-	if (rc) {
+	return r;
+}
+
+bl_record *bl_record_read(const char *path, const bl_record_opts *o, bl_err *e)
+{
+	bl_fstamp st;
+	FILE *fp = bl_fstamp_open(path, &st);
+	if (!fp) {
+		bl_fail(e, "%s:0: cannot read: %s", path, strerror(errno));
+		return NULL;
+	}
+	bl_record *r = bl_record_read_stream(fp, path, o, e);
+	if (fclose(fp) != 0 && r) {
+		bl_fail(e, "%s:0: cannot read: %s", path, strerror(errno));
 		bl_record_free(r);
 		return NULL;
 	}

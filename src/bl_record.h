@@ -15,6 +15,8 @@
 
 #include "bl_system.h"
 
+#include <stdio.h>
+
 typedef struct bl_record {
 	char *path;
 	int ncol;
@@ -36,6 +38,9 @@ typedef struct bl_record_opts {
 void bl_record_opts_default(bl_record_opts *o);
 /* Reads path. NULL with e set ("FILE:LINE: ..."). */
 bl_record *bl_record_read(const char *path, const bl_record_opts *o, bl_err *e);
+/* The same from an open stream (a file or fmemopen); path names it in
+ * messages. The caller closes fp. */
+bl_record *bl_record_read_stream(FILE *fp, const char *path, const bl_record_opts *o, bl_err *e);
 void bl_record_free(bl_record *r);
 /* Column index of name (matched without unit), or -1 with e naming the
  * columns there are. */

@@ -1,7 +1,7 @@
-/* sh_bl_cmd_excite.c: the excitation command, and reading force tables. */
+/* sh_bl_cmd_excite.c: the excitation command (force tables: bl_table.h). */
 #include "sh_bl.h"
+#include "bl_table.h"
 
-#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -19,109 +19,6 @@ static const lfi_keyspec excite_keys[] = {
 	{ "blade", LFI_KEY_INT, 0, NULL, "table: the one blade it acts on (default all)" },
 	{ NULL, 0, 0, NULL, NULL }
 };
-
-/* Parses one "t F" line; returns 1 for a data line, 0 for blank/comment, -1 bad. */
-static int table_line(char *line, double *t, double *f, char *why, size_t n)
-{
-	char *p = line;
-	while (*p == ' ' || *p == '\t' || *p == '\r')
-		p++;
-	if (*p == '\0' || *p == '\n' || *p == '#')
-		return 0;
-	char *end;
-	for (int c = 0; c < 2; c++) {
-		errno = 0;
-		double v = strtod(p, &end);
-		if (end == p || (*end && !strchr(" \t,\r\n", *end))) {
-			snprintf(why, n, "column %d: expected a number", c + 1);
-			return -1;
-		}
-		if (!isfinite(v)) {
-			snprintf(why, n, "column %d: %s is not a finite number", c + 1, c ? "F" : "t");
-			return -1;
-		}
-		*(c ? f : t) = v;
-		p = end;
-		while (*p == ' ' || *p == '\t' || *p == ',' || *p == '\r')
-			p++;
-	}
-	if (*p && *p != '\n' && *p != '#') {
-		snprintf(why, n, "expected 2 columns (t F), found more");
-		return -1;
-	}
-	return 1;
-}
-
-static int table_push(double **t, double **f, int *n, int *cap, double tv, double fv)
-{
-	if (*n == *cap) {
-		int c = *cap ? 2 * *cap : 256;
-		if (c > 50000000)
-			return -1;
-		double *a = realloc(*t, (size_t)c * sizeof *a), *b;
-		if (!a)
-			return -1;
-		*t = a;
-		if (!(b = realloc(*f, (size_t)c * sizeof *b)))
-			return -1;
-		*f = b;
-		*cap = c;
-	}
-	(*t)[*n] = tv;
-	(*f)[*n] = fv;
-	(*n)++;
-	return 0;
-}
-
-/* Reads a force table: rows "t F" (whitespace or commas), '#' comments,
- * t strictly increasing, at least 2 rows. Errors name FILE:LINE. */
-static int table_read(lfi_interp *in, const char *path, double **tt, double **ff, int *nn)
-{
-	FILE *fp = fopen(path, "r");
-	if (!fp) {
-		lfi_error(in, "cannot read '%s': %s", path, strerror(errno));
-		return -1;
-	}
-	char *line = NULL, why[128];
-	size_t cap = 0;
-	int n = 0, tc = 0, lineno = 0, rc = -1;
-	double *t = NULL, *f = NULL, tv, fv;
-	while (getline(&line, &cap, fp) >= 0) {
-		lineno++;
-		int r = table_line(line, &tv, &fv, why, sizeof why);
-		if (r < 0) {
-			lfi_error(in, "%s:%d: %s", path, lineno, why);
-			goto out;
-		}
-		if (r == 0)
-			continue;
-		if (n > 0 && !(tv > t[n - 1])) {
-			lfi_error(in, "%s:%d: time %g is not after the previous %g (t must increase)", path, lineno, tv, t[n - 1]);
-			goto out;
-		}
-		if (table_push(&t, &f, &n, &tc, tv, fv)) {
-			lfi_error(in, "%s:%d: out of memory (table too large)", path, lineno);
-			goto out;
-		}
-	}
-	if (ferror(fp)) {
-		lfi_error(in, "cannot read '%s': %s", path, strerror(errno));
-		goto out;
-	}
-	if (n < 2) {
-		lfi_error(in, "%s: %d data rows; a force table needs at least 2", path, n);
-		goto out;
-	}
-	*tt = t, *ff = f, *nn = n;
-	t = f = NULL;
-	rc = 0;
-out:
-	free(t);
-	free(f);
-	free(line);
-	fclose(fp);
-	return rc;
-}
 
 /* Keys allowed for each kind: harmonic, pulses, table. */
 static lfi_status excite_fit(lfi_interp *in, lfi_keys *k, const char *kind, const char *const *own)
@@ -187,8 +84,11 @@ static lfi_status excite_table(lfi_interp *in, lfi_keys *k, const bl_model *m, b
 		lfi_keys_error(in, k, "blade", "got %lld; the model has blades 1 ... %d", blade, m->nblades);
 		return LFI_ERROR;
 	}
-	if (table_read(in, path, &x->tab_t, &x->tab_f, &x->ntab))
+	bl_err e = { "" };
+	if (bl_table_read(path, &x->tab_t, &x->tab_f, &x->ntab, &e)) {
+		lfi_error(in, "%s", e.msg);
 		return LFI_ERROR;
+	}
 	x->kind = BL_EXC_TABLE;
 	x->F0 = 1.0;
 	x->tab_blade = lfi_keys_has(k, "blade") ? (int)blade - 1 : -1;
