@@ -54,7 +54,12 @@ $(B)/tests/bench_%: tests/bench/bench_%.c $(LIBCORE) config.mk
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS_ALL) $(LDFLAGS) -o $@ $< $(LIBCORE) $(LIBS_NUM)
 
-tests-build: bladesh $(UNIT_BIN)
+# tests/sh/readerr.sh: the readers with a file changed underneath on purpose
+$(B)/tests/readerr-hook: tests/sh/readerr_hook.c $(LIBCORE) config.mk
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS_ALL) $(LDFLAGS) -o $@ $< $(LIBCORE) $(LIBS_NUM)
+
+tests-build: bladesh $(UNIT_BIN) $(B)/tests/readerr-hook
 
 check: tests-build
 	sh tests/run.sh
@@ -88,6 +93,98 @@ install: bladesh
 
 clean:
 	rm -rf $(B) bladesh
+
+# ---- fuzzing (tests/fuzz/; optional: needs clang with libFuzzer) -----------
+# make fuzz FUZZ_SECONDS=N   each harness for N seconds under libFuzzer with
+#                            ASan and UBSan; objects and crashes in build/fuzz
+# make fuzz-afl              the same harnesses for AFL++ (afl-clang-fast)
+# make fuzz-replay           driver + harness built with $(CC): replays
+#                            corpus and regression inputs (tests/sh/fuzz.sh)
+# make fuzz-coverage         line coverage of the readers and the language
+#                            reached by the corpus (llvm-cov report)
+FUZZ_NAMES = lang record table
+FUZZ_SECONDS = 60
+FUZZ_CC ?= clang
+FUZZ_LLVM ?= /usr/lib/llvm-14/bin
+FB = $(B)/fuzz
+FUZZ_INC = -Ilua-free-interp -Isrc -I/usr/include/suitesparse -DBLADESH_VERSION='"$(VERSION)"'
+FUZZ_SAN = -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer
+FUZZ_CFLAGS = -std=gnu11 -g -O1 $(FUZZ_INC) $(FUZZ_SAN) -fsanitize=fuzzer-no-link
+FUZZ_LIBS = $(LIBS_EDIT) $(LIBS_NUM) -lutil
+# fuzz_libs DIR: the three libraries as built in DIR
+fuzz_libs = $(1)/libbladeshell.a $(1)/libbladecore.a $(1)/liblfi.a
+
+fuzz-need-clang:
+	@command -v $(FUZZ_CC) >/dev/null 2>&1 || { echo "make fuzz: $(FUZZ_CC) not found; fuzzing needs clang with libFuzzer (Debian: clang libclang-rt-14-dev llvm, or ./configure --install-deps)" >&2; exit 1; }
+
+# libFuzzer build: every object with -fsanitize=fuzzer-no-link
+$(FB)/%.o: %.c config.mk
+	@mkdir -p $(dir $@)
+	$(FUZZ_CC) $(FUZZ_CFLAGS) -MMD -MP -c -o $@ $<
+$(FB)/libbladeshell.a: $(SHELL_SRC:%.c=$(FB)/%.o)
+	rm -f $@; ar rcs $@ $^
+$(FB)/libbladecore.a: $(CORE_SRC:%.c=$(FB)/%.o)
+	rm -f $@; ar rcs $@ $^
+$(FB)/liblfi.a: $(LFI_SRC:%.c=$(FB)/%.o)
+	rm -f $@; ar rcs $@ $^
+$(FB)/fuzz_%: $(FB)/tests/fuzz/fuzz_%.o $(call fuzz_libs,$(FB))
+	$(FUZZ_CC) $(FUZZ_SAN) -fsanitize=fuzzer -o $@ $^ $(FUZZ_LIBS)
+
+fuzz: fuzz-need-clang
+	$(MAKE) $(FUZZ_NAMES:%=$(FB)/fuzz_%)
+	sh tests/fuzz/run.sh $(FB) $(FUZZ_SECONDS) $(FUZZ_NAMES)
+
+# replay build: the driver's main, the normal compiler and flags
+FR = $(B)/replay
+$(FR)/fuzz_%: tests/fuzz/driver.c tests/fuzz/fuzz_%.c $(LIBSHELL) $(LIBCORE) $(LIBLFI) config.mk
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS_ALL) $(LDFLAGS) -o $@ tests/fuzz/driver.c tests/fuzz/fuzz_$*.c $(LIBSHELL) $(LIBCORE) $(LIBLFI) $(FUZZ_LIBS)
+
+fuzz-replay-build: $(FUZZ_NAMES:%=$(FR)/fuzz_%)
+fuzz-replay: fuzz-replay-build
+	@for n in $(FUZZ_NAMES); do \
+		$(FR)/fuzz_$$n tests/fuzz/corpus/$$n tests/fuzz/regress/$$n </dev/null >/dev/null || exit 1; \
+	done
+
+# AFL++ build: objects in build/afl, persistent mode through driver.c
+FA = $(B)/afl
+$(FA)/%.o: %.c config.mk
+	@mkdir -p $(dir $@)
+	AFL_USE_ASAN=1 afl-clang-fast -std=gnu11 -g -O1 $(FUZZ_INC) -MMD -MP -c -o $@ $<
+$(FA)/libbladeshell.a: $(SHELL_SRC:%.c=$(FA)/%.o)
+	rm -f $@; ar rcs $@ $^
+$(FA)/libbladecore.a: $(CORE_SRC:%.c=$(FA)/%.o)
+	rm -f $@; ar rcs $@ $^
+$(FA)/liblfi.a: $(LFI_SRC:%.c=$(FA)/%.o)
+	rm -f $@; ar rcs $@ $^
+$(FA)/fuzz_%: $(FA)/tests/fuzz/driver.o $(FA)/tests/fuzz/fuzz_%.o $(call fuzz_libs,$(FA))
+	AFL_USE_ASAN=1 afl-clang-fast -o $@ $^ $(FUZZ_LIBS)
+
+fuzz-afl:
+	@command -v afl-clang-fast >/dev/null 2>&1 || { echo "make fuzz-afl: afl-clang-fast not found (Debian package afl++); make fuzz uses libFuzzer instead" >&2; exit 1; }
+	$(MAKE) $(FUZZ_NAMES:%=$(FA)/fuzz_%)
+	@for n in $(FUZZ_NAMES); do echo "afl-fuzz -i tests/fuzz/corpus/$$n -o $(FA)/out-$$n -- $(FA)/fuzz_$$n"; done
+
+# coverage build: clang's source-based coverage, replaying corpus + regress
+FC = $(B)/cov
+FUZZ_COVFLAGS = -std=gnu11 -g -O0 $(FUZZ_INC) -fprofile-instr-generate -fcoverage-mapping
+$(FC)/%.o: %.c config.mk
+	@mkdir -p $(dir $@)
+	$(FUZZ_CC) $(FUZZ_COVFLAGS) -MMD -MP -c -o $@ $<
+$(FC)/libbladeshell.a: $(SHELL_SRC:%.c=$(FC)/%.o)
+	rm -f $@; ar rcs $@ $^
+$(FC)/libbladecore.a: $(CORE_SRC:%.c=$(FC)/%.o)
+	rm -f $@; ar rcs $@ $^
+$(FC)/liblfi.a: $(LFI_SRC:%.c=$(FC)/%.o)
+	rm -f $@; ar rcs $@ $^
+$(FC)/fuzz_%: $(FC)/tests/fuzz/driver.o $(FC)/tests/fuzz/fuzz_%.o $(call fuzz_libs,$(FC))
+	$(FUZZ_CC) -fprofile-instr-generate -o $@ $^ $(FUZZ_LIBS)
+
+fuzz-coverage: fuzz-need-clang
+	$(MAKE) $(FUZZ_NAMES:%=$(FC)/fuzz_%)
+	sh tests/fuzz/coverage.sh $(FC) $(FUZZ_LLVM) $(FUZZ_NAMES)
+
+.PHONY: fuzz fuzz-need-clang fuzz-replay fuzz-replay-build fuzz-afl fuzz-coverage
 
 .PHONY: all check check-sanitize check-valgrind bench figures man install clean tests-build
 # keep the objects of the test harness between test binaries

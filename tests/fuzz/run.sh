@@ -1,0 +1,39 @@
+#!/bin/sh
+# tests/fuzz/run.sh DIR SECONDS NAME...: runs each libFuzzer harness DIR/fuzz_NAME
+# for SECONDS on a copy of its seed corpus (DIR/corpus-NAME), one process at
+# a time, and prints "fuzz_NAME_execs: N", "fuzz_NAME_cov: N" and
+# "fuzz_NAME_ft: N" (libFuzzer's final figures). A crash, leak, timeout or
+# sanitizer report leaves its input as DIR/crash-NAME-* (or leak-, timeout-,
+# oom-) and makes the exit status 1. The log of each run is DIR/NAME.log.
+dir=$(cd "$1" && pwd) || exit 1
+secs=$2
+shift 2
+top=$(pwd)
+status=0
+sym=/usr/lib/llvm-14/bin/llvm-symbolizer
+[ -x "$sym" ] && export ASAN_SYMBOLIZER_PATH="$sym"
+for n in "$@"; do
+	rm -rf "$dir/corpus-$n"
+	cp -r "$top/tests/fuzz/corpus/$n" "$dir/corpus-$n" || exit 1
+	dict=""
+	[ -f "$top/tests/fuzz/$n.dict" ] && dict="-dict=$top/tests/fuzz/$n.dict"
+	regress=""
+	[ -d "$top/tests/fuzz/regress/$n" ] && regress="$top/tests/fuzz/regress/$n"
+	# shellcheck disable=SC2086
+	FUZZ_LANG_DATA="$top/tests/fuzz/corpus/record:$top/tests/fuzz/corpus/table" "$dir/fuzz_$n" -max_total_time="$secs" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
+		-close_fd_mask=1 -artifact_prefix="$dir/" $dict "$dir/corpus-$n" $regress \
+		</dev/null >"$dir/$n.log" 2>&1
+	rc=$?
+	execs=$(awk '/^stat::number_of_executed_units:/ { print $2 }' "$dir/$n.log")
+	final=$(grep -a -E '^#[0-9]+[[:space:]]+(DONE|pulse|NEW|REDUCE|INITED)' "$dir/$n.log" | tail -n 1)
+	cov=$(echo "$final" | sed -n 's/.* cov: \([0-9]*\).*/\1/p')
+	ft=$(echo "$final" | sed -n 's/.* ft: \([0-9]*\).*/\1/p')
+	echo "fuzz_${n}_execs: ${execs:-0}"
+	echo "fuzz_${n}_cov: ${cov:-0}"
+	echo "fuzz_${n}_ft: ${ft:-0}"
+	if [ "$rc" -ne 0 ]; then
+		echo "fuzz_$n: FAILED (exit status $rc); see $dir/$n.log and the input $(ls "$dir"/crash-* "$dir"/leak-* "$dir"/timeout-* "$dir"/oom-* 2>/dev/null | tail -n 1)" >&2
+		status=1
+	fi
+done
+exit $status
