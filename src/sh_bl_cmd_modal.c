@@ -253,9 +253,15 @@ SH_BL_CMD(sh_cmd_campbell)
 		goto out;
 	}
 	bl_err e = { "" };
-	if (bl_campbell(m, rpm, nr, (int)count, f, &e)) {
-		lfi_error(in, "%s", e.msg);
-		goto out;
+	for (int r = 0; r < nr; r++) {  /* one speed at a time: Ctrl-C stops it */
+		if (lfi_interrupted(in)) {
+			lfi_error(in, "campbell: interrupted at %g rpm", rpm[r]);
+			goto out;
+		}
+		if (bl_campbell(m, rpm + r, 1, (int)count, f + (size_t)r * (size_t)count, &e)) {
+			lfi_error(in, "%s", e.msg);
+			goto out;
+		}
 	}
 	char buf[32];
 	printf("# rpm/min^-1");
