@@ -36,6 +36,8 @@ int bl_blade_rayleigh(const bl_blade_def *b, double zeta, double *alpha, double 
 	if (bl_blade_alone(b, 0.0, &M, &K, NULL, e))
 		return -1;
 	int n = (int)M->n;
+	if (bl_dense_check(n, "damping: the blade alone", e))
+		goto done;
 	Md = bl_csc_to_dense(M);
 	M2 = bl_csc_to_dense(M);
 	Kd = bl_csc_to_dense(K);

@@ -1,12 +1,23 @@
 /* bl_eig.c: the dense symmetric-definite eigenproblem K v = lambda M v by
  * LAPACK dsygv (itype 1: A x = lambda B x, B = M Cholesky-factored), and the
- * bending/torsion classification of a mode by its kinetic energy. */
+ * bending/torsion classification of a mode by its kinetic energy; the
+ * limit on the size of every dense eigenproblem (bl_dense_max). */
 #include <stdlib.h>
 #include "bl_fem.h"
 
 extern void dsygv_(const int *itype, const char *jobz, const char *uplo, const int *n,
 		   double *a, const int *lda, double *b, const int *ldb, double *w,
 		   double *work, const int *lwork, int *info, size_t ljobz, size_t luplo);
+
+int64_t bl_dense_max = 8000;
+
+int bl_dense_check(int64_t n, const char *what, bl_err *e)
+{
+	if (n > bl_dense_max)
+		return bl_fail(e, "%s: %lld dofs: the dense eigensolver is limited to %lld dofs "
+			       "(use fewer elements)", what, (long long)n, (long long)bl_dense_max);
+	return 0;
+}
 
 int bl_eig_sym(int n, double *K, double *M, double *w, double *V, bl_err *e)
 {

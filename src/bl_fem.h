@@ -79,6 +79,13 @@ int bl_blade_rayleigh(const bl_blade_def *b, double zeta, double *alpha, double 
 /* K V = M V diag(w), symmetric, M positive definite; n x n column-major.
  * K, M are overwritten; w (n) ascending; V (n x n) M-orthonormal (may be NULL). */
 int bl_eig_sym(int n, double *K, double *M, double *w, double *V, bl_err *e);
+/* The largest dense eigenproblem, dofs (8000: n x n matrices of 512 MB; the
+ * gyroscopic solvers take half). A dense solve can be neither interrupted
+ * nor shortened, so a fuzz harness lowers it. */
+extern int64_t bl_dense_max;
+/* -1 with e set ("WHAT: N dofs: the dense eigensolver is limited to ...")
+ * if n exceeds bl_dense_max; call before allocating the matrices. */
+int bl_dense_check(int64_t n, const char *what, bl_err *e);
 /* Share of the kinetic energy x^T M x carried by the bending dofs (dof %3 in
  * {0,1} of each blade, and the friction elements' v_e). */
 double bl_bend_share(const bl_system *s, const double *Mx, const double *x);

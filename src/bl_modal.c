@@ -329,7 +329,7 @@ bl_modes *bl_modal_method(const bl_system *s, int nmodes, int method, bl_err *e)
 		return NULL;
 	}
 	/* dense solvers: n^2 doubles (symmetric), (2n)^2 complex (gyroscopic) */
-	int64_t lim = method == 0 ? 8000 : 4000;
+	int64_t lim = method == 0 ? bl_dense_max : bl_dense_max / 2;
 	if (s->n > lim) {
 		bl_fail(e, "modal analysis: %lld dofs: the dense %s solver is limited to %lld dofs "
 			"(use fewer elements or blades)", (long long)s->n, method == 0 ? "symmetric" : "gyroscopic",

@@ -193,6 +193,8 @@ static int blade_basis(blr_blade *bl, const double *Mb, const double *Kb, double
 			T[c + (size_t)c * nd] = 1.0;
 		return 0;
 	}
+	if (bl_dense_check(ni, "reduce: blade interior", e))
+		return -1;
 	size_t nn = (size_t)ni * (size_t)ni;
 	double *buf = malloc((3 * nn + (size_t)ni * (NBND + 1)) * sizeof *buf);
 	int *ipiv = malloc((size_t)ni * sizeof *ipiv);

@@ -8,6 +8,8 @@
  *     loops, runs and fits poll that flag;
  *   - the process works in a temporary directory, emptied after every input
  *     and removed at exit;
+ *   - dense eigenproblems, which nothing can interrupt, are limited to
+ *     FUZZ_DENSE_MAX dofs (default 240; bl_dense_max);
  *   - PATH is emptied, so plot writes gnuplot scripts instead of starting
  *     gnuplot;
  *   - exit and quit are replaced by a command that stops the evaluation.
@@ -16,6 +18,7 @@
  * every input, so that scripts naming rec_ok.dat or ragged.dat find them.
  */
 #define _GNU_SOURCE
+#include "bl_fem.h"
 #include "lfi.h"
 #include "sh_commands.h"
 #include "sh_output.h"
@@ -135,8 +138,10 @@ int LLVMFuzzerInitialize(int *argc, char ***argv)
 {
 	(void)argc, (void)argv;
 	const char *tmp = getenv("TMPDIR"), *budget = getenv("FUZZ_BUDGET_MS"), *data = getenv("FUZZ_LANG_DATA");
+	const char *dense = getenv("FUZZ_DENSE_MAX");
 	if (budget)
 		fuzz_budget_ms = atol(budget);
+	bl_dense_max = dense ? atoll(dense) : 240;
 	if (data)
 		fuzz_load_dirs(data);   /* before leaving the current directory */
 	snprintf(fuzz_dir, sizeof fuzz_dir, "%s/bladesh-fuzz.XXXXXX", tmp && *tmp ? tmp : "/tmp");
