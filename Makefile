@@ -115,7 +115,7 @@ FUZZ_LIBS = $(LIBS_EDIT) $(LIBS_NUM) -lutil
 fuzz_libs = $(1)/libbladeshell.a $(1)/libbladecore.a $(1)/liblfi.a
 
 fuzz-need-clang:
-	@command -v $(FUZZ_CC) >/dev/null 2>&1 || { echo "make fuzz: $(FUZZ_CC) not found; fuzzing needs clang with libFuzzer (Debian: clang libclang-rt-14-dev llvm, or ./configure --install-deps)" >&2; exit 1; }
+	@[ -n "$(FUZZ_CC)" ] && command -v $(FUZZ_CC) >/dev/null 2>&1 || { echo "make fuzz: clang not found (FUZZ_CC=$(FUZZ_CC)); fuzzing needs clang with libFuzzer (Debian: clang libclang-rt-14-dev llvm, or ./configure --install-deps)" >&2; exit 1; }
 
 # libFuzzer build: every object with -fsanitize=fuzzer-no-link
 $(FB)/%.o: %.c config.mk
