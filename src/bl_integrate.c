@@ -85,14 +85,14 @@ static double tiny_at(double t)
 	return 1e-12 * (fabs(t) > 1.0 ? fabs(t) : 1.0);
 }
 
-/* the next force edge after t, at least a rounding distance away */
+/* the next force edge after t, at least a rounding distance away (asked
+ * directly: stepping over the edges closer than that took 1e-12 / T_b
+ * rounds for very short pulse periods) */
 static double next_edge(const bl_system *s, double t)
 {
 	double best = INFINITY;
 	for (int k = 0; k < s->nforces; k++) {
-		double tt = t, te;
-		while ((te = bl_force_next_edge(&s->forces[k], tt)) <= t + tiny_at(t))
-			tt = te;
+		double te = bl_force_next_edge(&s->forces[k], t + tiny_at(t));
 		if (te < best)
 			best = te;
 	}
