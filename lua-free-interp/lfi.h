@@ -49,6 +49,7 @@
 #ifndef LFI_H
 #define LFI_H
 
+#include <signal.h>
 #include <stddef.h>
 #include <stdarg.h>
 
@@ -148,6 +149,9 @@ const char *lfi_error_message(lfi_interp *in);
 void lfi_interrupt(lfi_interp *in);
 /* Non-zero when an interrupt is pending; long host commands poll it. */
 int lfi_interrupted(lfi_interp *in);
+/* The flag itself, for host code that polls a plain pointer between its own
+ * steps (bladesh's integrator checks it after every step). */
+volatile sig_atomic_t *lfi_interrupt_flag(lfi_interp *in);
 void lfi_clear_interrupt(lfi_interp *in);
 
 /* ---- variables ---- */

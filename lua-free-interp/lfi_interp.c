@@ -239,6 +239,11 @@ int lfi_interrupted(lfi_interp *in)
 	return in->interrupt != 0;
 }
 
+volatile sig_atomic_t *lfi_interrupt_flag(lfi_interp *in)
+{
+	return &in->interrupt;
+}
+
 void lfi_clear_interrupt(lfi_interp *in)
 {
 	in->interrupt = 0;

@@ -226,6 +226,7 @@ static lfi_status run_integrate(lfi_interp *in, sh_session *s, lfi_keys *k, cons
 	if (red)
 		run_sys = bl_reduction_system(red);
 	run_ctx c = { in, run_sys, r, o.t1, isatty(2), wall_now(), 0 };
+	o.interrupt = lfi_interrupt_flag(in);   /* after every step, not only at outputs */
 	bl_err e = { "" };
 	int rc = bl_integrate(run_sys, &o, record, &c, &r->res, &e);
 	for (int i = 0; i < r->nsig; i++)
