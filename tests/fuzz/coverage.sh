@@ -1,7 +1,8 @@
 #!/bin/sh
 # tests/fuzz/coverage.sh DIR LLVM-BIN NAME...: replays corpus and regression
-# inputs with the coverage builds DIR/fuzz_NAME and prints llvm-cov's line
-# coverage of lua-free-interp/, src/bl_record.c and src/bl_table.c, then
+# inputs, and the corpus the last make fuzz grew (build/fuzz/corpus-NAME) if
+# there is one, with the coverage builds DIR/fuzz_NAME; prints llvm-cov's
+# line coverage of lua-free-interp/, src/bl_record.c and src/bl_table.c, then
 # "fuzz_cov_lines_NAME: PERCENT" for the files each harness aims at.
 dir=$(cd "$1" && pwd) || exit 1
 llvm=$2
@@ -13,8 +14,11 @@ for t in llvm-profdata llvm-cov; do
 done
 for n in "$@"; do
 	rm -f "$dir/$n".*.profraw
+	grown=""
+	[ -d "$top/build/fuzz/corpus-$n" ] && grown="$top/build/fuzz/corpus-$n"
+	# shellcheck disable=SC2086
 	LLVM_PROFILE_FILE="$dir/$n.%p.profraw" "$dir/fuzz_$n" "$top/tests/fuzz/corpus/$n" \
-		"$top/tests/fuzz/regress/$n" </dev/null >/dev/null 2>&1 || echo "fuzz_$n: replay failed" >&2
+		"$top/tests/fuzz/regress/$n" $grown </dev/null >/dev/null 2>&1 || echo "fuzz_$n: replay failed" >&2
 	"$llvm/llvm-profdata" merge -sparse -o "$dir/$n.profdata" "$dir/$n".*.profraw || exit 1
 	case $n in
 	lang) files="$top/lua-free-interp/" ;;
