@@ -19,11 +19,13 @@ for n in "$@"; do
 	[ -f "$top/tests/fuzz/$n.dict" ] && dict="-dict=$top/tests/fuzz/$n.dict"
 	regress=""
 	[ -d "$top/tests/fuzz/regress/$n" ] && regress="$top/tests/fuzz/regress/$n"
+	mkdir -p "$dir/tmp-$n" || exit 1
 	# shellcheck disable=SC2086
-	FUZZ_LANG_DATA="$top/tests/fuzz/corpus/record:$top/tests/fuzz/corpus/table" "$dir/fuzz_$n" -max_total_time="$secs" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
+	TMPDIR="$dir/tmp-$n" FUZZ_LANG_DATA="$top/tests/fuzz/corpus/record:$top/tests/fuzz/corpus/table" "$dir/fuzz_$n" -max_total_time="$secs" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
 		-close_fd_mask=1 -artifact_prefix="$dir/" $dict "$dir/corpus-$n" $regress \
 		</dev/null >"$dir/$n.log" 2>&1
 	rc=$?
+	rm -rf "$dir/tmp-$n"    # libFuzzer ends with _exit: no atexit clean-up
 	execs=$(awk '/^stat::number_of_executed_units:/ { print $2 }' "$dir/$n.log")
 	final=$(grep -a -E '^#[0-9]+[[:space:]]+(DONE|pulse|NEW|REDUCE|INITED)' "$dir/$n.log" | tail -n 1)
 	cov=$(echo "$final" | sed -n 's/.* cov: \([0-9]*\).*/\1/p')
