@@ -112,7 +112,8 @@ static int parse_value(const bl_record *r, long line, int c, const char *f, doub
 	errno = 0;
 	*x = strtod(f, &end);
 	if (end == f || *end)
-		return bl_fail(e, "%s:%ld: column %d (%s): '%s' is not a number", r->path, line, c + 1, r->name[c], f);
+		return bl_fail(e, "%s:%ld: column %d (%s): '%s' is not a number%s", r->path, line, c + 1, r->name[c], f,
+			       strpbrk(f, ";\t|") ? " (columns are separated by blanks or commas)" : "");
 	if (isnan(*x))
 		return bl_fail(e, "%s:%ld: column %d (%s) is NaN: expected a finite number", r->path, line, c + 1, r->name[c]);
 	if (!isfinite(*x))
@@ -148,11 +149,13 @@ static double estimate_bytes(const bl_record *r, long offset, double fsize)
 	return offset > 0 ? per_sample * r->n * fsize / offset : 0;
 }
 
-static int add_sample(bl_record *r, long line, char **f, int nf, long *cap, bl_err *e)
+static int add_sample(bl_record *r, long line, char **f, int nf, int csv, long *cap, bl_err *e)
 {
 	if (nf != r->ncol)
-		return bl_fail(e, "%s:%ld: ragged line: %d columns, expected %d (the header on line %ld names %d)",
-			       r->path, line, nf, r->ncol, r->header_line, r->ncol);
+		return bl_fail(e, "%s:%ld: ragged line: %d column%s, expected %d (the header on line %ld names %d)%s",
+			       r->path, line, nf, nf == 1 ? "" : "s", r->ncol, r->header_line, r->ncol,
+			       csv && nf > r->ncol ? "; blanks and commas both separate columns, so a decimal comma (0,5) "
+					      "splits a number" : "");
 	if (grow(r, cap, e))
 		return -1;
 	for (int c = 0; c < nf; c++)
@@ -180,8 +183,11 @@ static int find_time(bl_record *r, const bl_record_opts *o, bl_err *e)
 		return 0;
 	bl_err e2;
 	int c = bl_record_column(r, o->time_col, &e2);
-	if (c < 0)
-		return bl_fail(e, "%s:%ld: no time column '%s': %s", r->path, r->header_line, o->time_col, e2.msg);
+	if (c < 0) {
+		const char *names = strstr(e2.msg, "the header names");
+		return bl_fail(e, "%s:%ld: no time column '%s' (time=): %s", r->path, r->header_line, o->time_col,
+			       names ? names : e2.msg);
+	}
 	r->tcol = c;
 	return 0;
 }
@@ -236,14 +242,15 @@ static int read_lines(bl_record *r, FILE *fp, const bl_record_opts *o, double fs
 			csv = strchr(p, ',') != NULL;
 			int nh = split_fields(hdr, strchr(hdr, ',') != NULL, f, maxf);
 			if (nh < 1 || nh > maxf) {
-				bl_fail(e, "%s:%ld: the header names %d columns: expected 1 ... %d", r->path, hdr_line, nh, maxf);
+				bl_fail(e, "%s:%ld: the header names %d column%s: expected 1 ... %d", r->path, hdr_line, nh,
+					nh == 1 ? "" : "s", maxf);
 				goto out;
 			}
 			if (set_header(r, f, nh, e) || find_time(r, o, e))
 				goto out;
 		}
 		int nf = split_fields(p, csv, f, maxf);
-		if (add_sample(r, line, f, nf, &cap, e) || check_time(r, e))
+		if (add_sample(r, line, f, nf, csv, &cap, e) || check_time(r, e))
 			goto out;
 		r->n++;
 		if ((r->n & 1023) == 0 || r->n == 64) {
@@ -271,6 +278,9 @@ out:
 /* After the last line: enough samples? */
 static int check_count(const bl_record *r, const bl_record_opts *o, long line, bl_err *e)
 {
+	if (line == 0)
+		return bl_fail(e, "%s:1: the file is empty: expected a '#' header and at least %ld samples", r->path,
+			       o->min_samples);
 	if (!r->col)
 		return bl_fail(e, "%s:%ld: no data lines: expected a '#' header and at least %ld samples", r->path,
 			       line, o->min_samples);

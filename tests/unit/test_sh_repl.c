@@ -268,7 +268,7 @@ static void interrupted_run(const char *dir, const char *hist)
 	CHECK(send_now(s, "\x03"), "repl-run-ctrl-c");
 	CHECK(expect(s, "interrupted at t = ") && expect(s, "samples so far are kept"), "repl-run-interrupted");
 	CHECK(expect(s, "bladesh> "), "repl-run-prompt-back");
-	CHECK(line_gives(s, "runs\r", "long bdf stopped"), "repl-run-kept");
+	CHECK(line_gives(s, "runs\r", "long bdf interrupted"), "repl-run-kept");
 	CHECK(line_gives(s, "expr {[stat peak run=long signal=v2] > 0}\r", "1\r\n"), "repl-run-data-usable");
 	s->mark = s->len;
 	CHECK(send_keys(s, "\x04") && finish(s) == 0, "repl-run-exit-0");
