@@ -72,6 +72,11 @@ check-sanitize:
 	cd $(B)/san && ./configure --enable-sanitizers && $(MAKE) tests-build && \
 		ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1 sh tests/run.sh
 
+# What CI runs (the README's test command): the suite, the suite again under
+# ASan and UBSan, a subset under memcheck, and each fuzz harness for 60 s.
+check-all: check check-sanitize check-valgrind
+	$(MAKE) fuzz FUZZ_SECONDS=60
+
 # A representative subset under valgrind's memcheck: no errors, no leaks.
 check-valgrind: bladesh
 	sh tests/valgrind.sh
@@ -186,7 +191,7 @@ fuzz-coverage: fuzz-need-clang
 
 .PHONY: fuzz fuzz-need-clang fuzz-replay fuzz-replay-build fuzz-afl fuzz-coverage
 
-.PHONY: all check check-sanitize check-valgrind bench figures man install clean tests-build
+.PHONY: all check check-sanitize check-valgrind check-all bench figures man install clean tests-build
 # keep the objects of the test harness between test binaries
 .SECONDARY:
 -include $(shell find $(B) -path $(B)/san -prune -o -name '*.d' -print 2>/dev/null)

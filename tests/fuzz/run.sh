@@ -10,6 +10,8 @@ secs=$2
 shift 2
 top=$(pwd)
 status=0
+npass=0
+nfail=0
 sym=/usr/lib/llvm-14/bin/llvm-symbolizer
 [ -x "$sym" ] && export ASAN_SYMBOLIZER_PATH="$sym"
 for n in "$@"; do
@@ -36,6 +38,10 @@ for n in "$@"; do
 	if [ "$rc" -ne 0 ]; then
 		echo "fuzz_$n: FAILED (exit status $rc); see $dir/$n.log and the input $(ls "$dir"/crash-* "$dir"/leak-* "$dir"/timeout-* "$dir"/oom-* 2>/dev/null | tail -n 1)" >&2
 		status=1
+		nfail=$((nfail + 1))
+	else
+		npass=$((npass + 1))
 	fi
 done
+echo "$npass passed, $nfail failed"
 exit $status

@@ -47,9 +47,8 @@ static bl_csc *dense2csc(int n, const double *a)
 
 /* M = I, K = diag(k1, k2), G = [0 g; -g 0]: det(K - w^2 M + i w G) = 0 is
  * w^4 - (k1 + k2 + g^2) w^2 + k1 k2 = 0. */
-static void test_two_dof(void)
+static bl_system two_dof(double k1, double k2, double g)
 {
-	double k1 = 4.0e4, k2 = 9.0e4, g = 150.0;
 	double Md[4] = {1, 0, 0, 1}, Kd[4] = {k1, 0, 0, k2}, Gd[4] = {0, -g, g, 0}, Z[4] = {0};
 	bl_system s;
 	memset(&s, 0, sizeof s);
@@ -58,6 +57,21 @@ static void test_two_dof(void)
 	s.K = dense2csc(2, Kd);
 	s.G = dense2csc(2, Gd);
 	s.B = dense2csc(2, Z);
+	return s;
+}
+
+static void two_dof_free(bl_system *s)
+{
+	bl_csc_free(s->M);
+	bl_csc_free(s->K);
+	bl_csc_free(s->G);
+	bl_csc_free(s->B);
+}
+
+static void test_two_dof(void)
+{
+	double k1 = 4.0e4, k2 = 9.0e4, g = 150.0;
+	bl_system s = two_dof(k1, k2, g);
 	bl_err e;
 	bl_modes *md = bl_modal(&s, 2, 1, &e);
 	double b = k1 + k2 + g * g, disc = sqrt(b * b - 4 * k1 * k2);
@@ -73,10 +87,7 @@ static void test_two_dof(void)
 	bl_modes_free(md);
 	CHECK(bl_modal(&s, 0, 0, &e) == NULL && strstr(e.msg, "number of modes 0"), "modal: 0 modes rejected");
 	CHECK(bl_modal(NULL, 3, 0, &e) == NULL && strstr(e.msg, "no assembled system"), "modal: no system rejected");
-	bl_csc_free(s.M);
-	bl_csc_free(s.K);
-	bl_csc_free(s.G);
-	bl_csc_free(s.B);
+	two_dof_free(&s);
 }
 
 /* K indefinite (k1 < 0, divergence), G = [0 g; -g 0]: with q = e^(lambda t),
@@ -86,14 +97,7 @@ static void test_two_dof(void)
 static void test_divergent(void)
 {
 	double k1 = -4.0e4, k2 = 9.0e4, g = 150.0;
-	double Md[4] = {1, 0, 0, 1}, Kd[4] = {k1, 0, 0, k2}, Gd[4] = {0, -g, g, 0}, Z[4] = {0};
-	bl_system s;
-	memset(&s, 0, sizeof s);
-	s.n = 2;
-	s.M = dense2csc(2, Md);
-	s.K = dense2csc(2, Kd);
-	s.G = dense2csc(2, Gd);
-	s.B = dense2csc(2, Z);
+	bl_system s = two_dof(k1, k2, g);
 	bl_err e;
 	bl_modes *md = bl_modal(&s, 2, 1, &e);
 	double b = k1 + k2 + g * g, disc = sqrt(b * b - 4 * k1 * k2);
@@ -103,10 +107,7 @@ static void test_divergent(void)
 		tlib_close(md->freq_hz[1], w / (2 * M_PI), 1e-9, 0, "divergent 2-dof: the oscillating root");
 	}
 	bl_modes_free(md);
-	bl_csc_free(s.M);
-	bl_csc_free(s.K);
-	bl_csc_free(s.G);
-	bl_csc_free(s.B);
+	two_dof_free(&s);
 }
 
 static void test_reference(void)
