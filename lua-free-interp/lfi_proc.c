@@ -210,7 +210,8 @@ static lfi_status lfi_cmd_upvar(lfi_interp *in, int argc, char **argv, void *cli
 	if (f)
 		i = 2;
 	else if (argc > 1 && (argv[1][0] == '#' || (argv[1][0] >= '0' && argv[1][0] <= '9'))) {
-		lfi_error_at_arg(in, 1, "bad level '%s'", argv[1]);
+		lfi_error_at_arg(in, 1, "bad level '%s': expected 0 ... %d levels up, or #0 ... #%d", argv[1],
+				 in->frame->level, in->frame->level);
 		return LFI_ERROR;
 	} else
 		f = lfi_frame_at(in, "1");

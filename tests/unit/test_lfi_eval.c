@@ -85,7 +85,7 @@ static void test_procs(void)
 	T("proc w2 {} {upvar 2 top v; set v 8}; proc w1 {} {w2}; w1; set top", "8", "upvar 2");
 	T("proc x1 {} {set loc 1; x2; set loc}; proc x2 {} {uplevel 1 {incr loc}}; x1", "2", "uplevel into caller");
 	T("proc y1 {} {uplevel #0 {set yy 3}}; y1; set yy", "3", "uplevel #0");
-	T("proc z1 {} {upvar 5 a b}; z1", "ERR: bad level '5'", "upvar bad level");
+	T("proc z1 {} {upvar 5 a b}; z1", "ERR: bad level '5': expected 0 ... 1 levels up, or #0 ... #1", "upvar bad level");
 	T("proc z2 {} {set q 1; global q}; z2", "ERR: variable 'q' already exists", "global after local");
 	T("proc z3 {} {upvar 0 s s}; z3", "ERR: cannot link variable 's' to itself", "upvar self link");
 	T("proc va {args} {llength $args}; va {*}{a b c}", "3", "expanded arguments to args");
