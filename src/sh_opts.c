@@ -77,6 +77,13 @@ int sh_opts_parse(int argc, char **argv, sh_opts *o)
 		if (++i >= argc)
 			return 0;
 	} else if (a[0] == '-') {
+		static const char *const known[] = { "-c", "-h", "--help", "--version", NULL };
+		for (int k = 0; known[k]; k++)   /* one dash too many or too few */
+			if (strcmp(a + 1, known[k]) == 0 || (a[1] != '-' && strcmp(a, known[k] + 1) == 0)) {
+				char msg[64];
+				snprintf(msg, sizeof msg, "unknown option '%%s' (did you mean '%s'?)", known[k]);
+				return usage_error(msg, a);
+			}
 		return usage_error("unknown option '%s'", a);
 	}
 	o->mode = SH_MODE_FILE;
