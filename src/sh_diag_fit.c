@@ -227,39 +227,6 @@ static double rss_at(sh_dg *c, const double *p, bl_err *e)
 	return ss;
 }
 
-/* The scan from p (base values fixed): each positive extension parameter
- * in turn at its start times 0.01 ... 10^4, kept at the best; returns the
- * best RSS (NaN if no run succeeded, or interrupted). */
-static double scan_from(sh_dg *c, double *p, bl_err *e)
-{
-	static const double f[7] = { 1, 0.01, 0.1, 10, 100, 1e3, 1e4 };
-	double best = NAN;
-	for (int j = c->nb; j < c->np; j++) {
-		const bl_ext_param *q = &c->x->param[c->xi[j - c->nb]];
-		if (!q->positive)
-			continue;
-		double v0 = p[j], bv = v0;
-		best = NAN;
-		for (int s = 0; s < 7; s++) {
-			p[j] = v0 * f[s];
-			if (!(p[j] > 0 && p[j] < q->hi))
-				continue;
-			double ss = rss_at(c, p, e);
-			if (lfi_interrupted(c->in))
-				return NAN;
-			if (isnan(ss))
-				continue;
-			if (!c->quiet)
-				fprintf(stderr, "diagnose: %s: start %s = %g: rms %.4g (relative)\n", c->label, q->name, p[j],
-					sqrt(ss / ((double)c->nsig * c->nw)));
-			if (!(ss >= best))
-				best = ss, bv = p[j];
-		}
-		p[j] = bv;
-	}
-	return isnan(best) ? rss_at(c, p, e) : best;
-}
-
 int sh_dg_pinned(const sh_dg *c, const double *p)
 {
 	for (int j = 0; j < c->nb; j++) {
@@ -273,14 +240,32 @@ int sh_dg_pinned(const sh_dg *c, const double *p)
 
 int sh_dg_scan(sh_dg *c, bl_err *e)
 {
+	static const double f[7] = { 1, 0.01, 0.1, 10, 100, 1e3, 1e4 };
 	double p[32];
 	for (int j = 0; j < c->np; j++)
 		p[j] = c->par[j].value;
-	scan_from(c, p, e);
-	if (lfi_interrupted(c->in))
-		return -1;
-	for (int j = c->nb; j < c->np; j++)
-		c->par[j].value = p[j];
+	for (int j = c->nb; j < c->np; j++) {
+		const bl_ext_param *q = &c->x->param[c->xi[j - c->nb]];
+		if (!q->positive)
+			continue;
+		double v0 = p[j], bv = v0, best = INFINITY;
+		for (int s = 0; s < 7; s++) {
+			p[j] = v0 * f[s];
+			if (!(p[j] > 0 && p[j] < q->hi))
+				continue;
+			double ss = rss_at(c, p, e);
+			if (lfi_interrupted(c->in))
+				return -1;
+			if (isnan(ss))
+				continue;
+			if (!c->quiet)
+				fprintf(stderr, "diagnose: %s: start %s = %g: rms %.4g (relative)\n", c->label, q->name, p[j],
+					sqrt(ss / ((double)c->nsig * c->nw)));
+			if (ss < best)
+				best = ss, bv = p[j];
+		}
+		p[j] = c->par[j].value = bv;
+	}
 	return 0;
 }
 

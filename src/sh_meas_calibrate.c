@@ -103,12 +103,20 @@ static void fill_resid(cal *c, const double *p, double *res, double wall, const 
 	}
 }
 
+/* The model's system with the parameters set to p; NULL with e set. */
+static bl_system *system_at(cal *c, const double *p, bl_err *e)
+{
+	if (set_all(c, p)) {
+		bl_fail(e, "%s", lfi_error_message(c->in));
+		return NULL;
+	}
+	return bl_assemble(c->s->model, e);
+}
+
 static int resid(void *ctx, const double *p, double *res, bl_err *e)
 {
 	cal *c = ctx;
-	if (set_all(c, p))
-		return bl_fail(e, "%s", lfi_error_message(c->in));
-	bl_system *sys = bl_assemble(c->s->model, e);
+	bl_system *sys = system_at(c, p, e);
 	if (!sys)
 		return -1;
 	bl_run_result rr;
@@ -125,9 +133,7 @@ static int resid(void *ctx, const double *p, double *res, bl_err *e)
 static int resid_jac(void *ctx, const double *p, double *res, double *J, bl_err *e)
 {
 	cal *c = ctx;
-	if (set_all(c, p))
-		return bl_fail(e, "%s", lfi_error_message(c->in));
-	bl_system *sys = bl_assemble(c->s->model, e);
+	bl_system *sys = system_at(c, p, e);
 	if (!sys)
 		return -1;
 	bl_run_result rr;

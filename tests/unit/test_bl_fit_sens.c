@@ -47,6 +47,19 @@ static bl_model *rig(void)
 	return m;
 }
 
+/* Tight tolerances, outputs at the times T. */
+static bl_run_opts tight_opts(void)
+{
+	bl_run_opts o;
+	bl_run_opts_default(&o);
+	o.rtol = 1e-8;
+	o.atol = 1e-13;
+	o.t1 = T[NT - 1];
+	o.tout = T;
+	o.ntout = NT;
+	return o;
+}
+
 static void run_v(bl_model *m, int k, double p, double *v)
 {
 	double q[4];
@@ -56,13 +69,7 @@ static void run_v(bl_model *m, int k, double p, double *v)
 	bl_err e;
 	bl_law_paper(&m->fric[0].law, q[0], q[1], q[2], q[3], &e);
 	bl_system *s = bl_assemble(m, &e);
-	bl_run_opts o;
-	bl_run_opts_default(&o);
-	o.rtol = 1e-8;
-	o.atol = 1e-13;
-	o.t1 = T[NT - 1];
-	o.tout = T;
-	o.ntout = NT;
+	bl_run_opts o = tight_opts();
 	bl_run_result r;
 	bl_integrate(s, &o, take_run, v, &r, &e);
 	bl_system_free(s);
@@ -78,13 +85,7 @@ int main(void)
 	bl_model *m = rig();
 	bl_system *s = bl_assemble(m, &e);
 	DOF = s->blades[1].shroud_v;
-	bl_run_opts o;
-	bl_run_opts_default(&o);
-	o.rtol = 1e-8;
-	o.atol = 1e-13;
-	o.t1 = T[NT - 1];
-	o.tout = T;
-	o.ntout = NT;
+	bl_run_opts o = tight_opts();
 	int par[4] = { BL_SENS_FS, BL_SENS_FD, BL_SENS_D, BL_SENS_CR };
 	col *c = calloc(1, sizeof *c);
 	bl_run_result res;
