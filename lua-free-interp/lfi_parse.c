@@ -223,6 +223,24 @@ static size_t lfi_key_prefix(const lfi_parser *p, size_t i)
 	return 0;
 }
 
+/* The braced or quoted part opening at q (a whole word, or the value of a
+ * key=): its contents, its end, and nothing glued after it; 1, or -1 with
+ * the parse error set. */
+static int lfi_quoted_word(lfi_parser *p, lfi_word *w, size_t q, int br)
+{
+	char c = p->text[q];
+	int r = c == '{' ? lfi_scan_brace(p, q) : lfi_scan_quote(p, q);
+	if (r < 0)
+		return -1;
+	w->cstart = q + 1;
+	w->cend = (size_t)r;
+	w->end = (size_t)r + 1;
+	if (!lfi_word_end(p, w->end, br))
+		return (int)lfi_parse_fail(p, w->end, c == '{' ? "extra characters after close-brace"
+								: "extra characters after close-quote");
+	return 1;
+}
+
 /* Scans the word at i (not blank, not a separator) into w. */
 static int lfi_scan_word(lfi_parser *p, size_t i, int br, lfi_word *w)
 {
@@ -239,32 +257,13 @@ static int lfi_scan_word(lfi_parser *p, size_t i, int br, lfi_word *w)
 	w->expand = 0;
 	if (c == '{' || c == '"') {
 		w->kind = c == '{' ? LFI_W_BRACE : LFI_W_QUOTE;
-		r = c == '{' ? lfi_scan_brace(p, i) : lfi_scan_quote(p, i);
-		if (r < 0)
-			return -1;
-		w->cstart = i + 1;
-		w->cend = (size_t)r;
-		w->end = (size_t)r + 1;
-		if (!lfi_word_end(p, w->end, br))
-			return (int)lfi_parse_fail(p, w->end, c == '{' ? "extra characters after close-brace"
-									: "extra characters after close-quote");
-		return 1;
+		return lfi_quoted_word(p, w, i, br);
 	}
 	size_t q = lfi_key_prefix(p, i);
 	if (q) {
-		c = p->text[q];
-		r = c == '{' ? lfi_scan_brace(p, q) : lfi_scan_quote(p, q);
-		if (r < 0)
-			return -1;
 		w->kind = LFI_W_KEY;
 		w->qopen = q;
-		w->cstart = q + 1;
-		w->cend = (size_t)r;
-		w->end = (size_t)r + 1;
-		if (!lfi_word_end(p, w->end, br))
-			return (int)lfi_parse_fail(p, w->end, c == '{' ? "extra characters after close-brace"
-									: "extra characters after close-quote");
-		return 1;
+		return lfi_quoted_word(p, w, q, br);
 	}
 	w->kind = LFI_W_BARE;
 	if ((r = lfi_scan_bare(p, i, br)) < 0)
