@@ -36,10 +36,7 @@ static const char *ark_flag_name(long f) { return ERKStepGetReturnFlagName(f); }
 static int ark_setup(bli_run *r, bl_err *e)
 {
 	double *a = N_VGetArrayPointer(r->ytmp);
-	for (int64_t k = 0; k < r->n; k++) {
-		a[k] = r->o->atol;
-		a[r->n + k] = r->atol_v;
-	}
+	bl_ode_tolerances(r->ode, r->o->atol, r->atol_v, a);
 	a[2 * r->n] = a[2 * r->n + 1] = a[2 * r->n + 2] = 1e30;
 	ARK_TRY(ERKStepSetTableNum(r->mem, ARKODE_BOGACKI_SHAMPINE_4_2_3), "ERKStepSetTableNum");
 	ARK_TRY(ERKStepSVtolerances(r->mem, r->o->rtol, r->ytmp), "ERKStepSVtolerances");

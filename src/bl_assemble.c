@@ -2,10 +2,11 @@
  * friction elements (MODEL.md 4-6, paper (28-33)):
  *   M q'' + (B + G) q' + K q = f(t) + f_fric(q').
  * Dof ordering (bl_system.h): blade 1, v_e 1, blade 2, v_e 2, ..., then the
- * sliders of the contact-stiffness extension (bl_extension.h).
+ * bristle dofs of the contact-stiffness extension (bl_extension.h).
  * Extensions: a detuning mass dm adds to the shroud mass (M and the
- * centrifugal force); contact stiffness kt puts a slider dof between each
- * contact point and its element; quadratic drag c_q is a ground contact on
+ * centrifugal force); contact stiffness kt makes each contact of the
+ * element elastic (a bristle dof z per contact, bl_contact); quadratic drag
+ * c_q is a ground contact on
  * the shroud v; the sensor offset is bookkeeping for the signal vsB. */
 #include <math.h>
 #include <stdlib.h>
@@ -32,12 +33,12 @@ static int64_t layout(const bl_model *m, bl_system *s)
 	}
 	for (int k = 0; k < m->nfric; k++)
 		if (m->fric[k].kt > 0)
-			d += 2;   /* sliders p_A, p_B */
+			d += 2;   /* bristles z_A, z_B */
 	return d;
 }
 
-/* First slider dof: after every blade and element dof. */
-static int64_t slider_base(const bl_model *m, const bl_system *s)
+/* First bristle dof: after every blade and element dof. */
+static int64_t bristle_base(const bl_model *m, const bl_system *s)
 {
 	int64_t d = s->n;
 	for (int k = 0; k < m->nfric; k++)
@@ -94,31 +95,12 @@ static int add_element(bl_triplet *M, bl_triplet *K, int64_t ve, int64_t v1, int
 	return r ? -1 : 0;
 }
 
-/* Contact stiffness of one contact X (a Jenkins element): slider p of mass
- * m_p, spring k_t from the contact point v_s + arm phi_s to p, energy
- *   1/2 k_t (v_s + arm phi_s - p)^2,  so  K += k_t w w^T,  w = (1, arm, -1)
- * on (v_s, phi_s, p). The friction law then acts on c = p' - v_e'. */
-static int add_slider(bl_triplet *M, bl_triplet *K, int64_t vs, int64_t phis, int64_t p, double arm,
-		      const bl_friction_def *f)
+/* Contact stiffness of element k: the bristle dofs z_A, z_B at z and z + 1
+ * with mass kt each and no stiffness (bl_contact in bl_system.h: z is the
+ * dof's velocity, 1/2 kt z^2 the energy stored in the contact). */
+static int add_bristles(bl_triplet *M, int64_t z, const bl_friction_def *f)
 {
-	const int64_t d[3] = {vs, phis, p};
-	const double w[3] = {1.0, arm, -1.0};
-	int r = bl_triplet_add(M, p, p, f->mp);
-	for (int a = 0; a < 3; a++)
-		for (int b = 0; b < 3; b++)
-			if (w[a] * w[b] != 0.0)
-				r |= bl_triplet_add(K, d[a], d[b], f->kt * w[a] * w[b]);
-	return r ? -1 : 0;
-}
-
-/* Both sliders of element k, at p and p + 1 (contact A on blade b1 with arm
- * +r_A, contact B on blade b2 with arm -r_B). */
-static int add_sliders(bl_triplet *M, bl_triplet *K, const bl_system *s, int b1, int b2, int64_t p,
-		       const bl_friction_def *f)
-{
-	if (add_slider(M, K, s->blades[b1].shroud_v, s->blades[b1].shroud_phi, p, f->rA, f))
-		return -1;
-	return add_slider(M, K, s->blades[b2].shroud_v, s->blades[b2].shroud_phi, p + 1, -f->rB, f);
+	return bl_triplet_add(M, z, z, f->kt) | bl_triplet_add(M, z + 1, z + 1, f->kt) ? -1 : 0;
 }
 
 /* Quadratic drag on the shroud v of every blade with c_q > 0: a contact
@@ -143,12 +125,25 @@ static void drag_contacts(const bl_model *m, bl_system *s)
 	}
 }
 
+/* An elastic contact needs a friction limit N s(0) > 0 to stick with. */
+static int bristle_check(const bl_contact *X, const bl_friction_def *f, double FC, int k, bl_err *e)
+{
+	double s0 = X->law->slide(X->law, 0.0, NULL);
+	if (X->normal * s0 > 0)
+		return 0;
+	if (!(s0 > 0))
+		return bl_fail(e, "friction element %d: contact stiffness k_t = %g N/m needs friction: law %s has "
+			       "no friction at rest (f_s = 0)", k + 1, f->kt, X->law->name);
+	return bl_fail(e, "friction element %d: contact stiffness k_t = %g N/m needs a normal force: N_%c = 0 "
+		       "(F_C = F_p + m_e r_e omega0^2 = %g N; set a pull F_p or a speed)", k + 1, f->kt, X->side, FC);
+}
+
 /* Contacts A (blade k, arm +r_A) and B (blade k+1, arm -r_B) of element k
  * with the normal forces of (32) under the pull F_C = F_p + m_e r_e omega0^2:
  *   N_A = F_C cos(beta + delta) / sin beta, N_B = F_C cos delta / sin beta. */
-static void contacts(const bl_model *m, bl_system *s, double omega0)
+static int contacts(const bl_model *m, bl_system *s, double omega0, bl_err *e)
 {
-	int64_t p = slider_base(m, s);
+	int64_t p = bristle_base(m, s);
 	for (int k = 0; k < m->nfric; k++) {
 		const bl_friction_def *f = &m->fric[k];
 		int b1 = k, b2 = (k + 1) % m->nblades;
@@ -174,14 +169,15 @@ static void contacts(const bl_model *m, bl_system *s, double omega0)
 		B->element = k;
 		B->side = 'B';
 		if (f->kt > 0) {
-			/* the law moves to the sliders: c_X = p_X' - v_e' */
-			A->dof_v = p++;
-			B->dof_v = p++;
-			A->dof_phi = B->dof_phi = -1;
-			A->arm = B->arm = 0.0;
+			A->kt = B->kt = f->kt;
+			A->dof_z = p++;
+			B->dof_z = p++;
+			if (bristle_check(A, f, FC, k, e) || bristle_check(B, f, FC, k, e))
+				return -1;
 		}
 	}
 	drag_contacts(m, s);
+	return 0;
 }
 
 /* Forces on the shroud v of each blade j (0-based), MODEL.md 6:
@@ -293,12 +289,12 @@ static int matrices(const bl_model *m, bl_system *s, double omega0, bl_err *e)
 		if (bl_blade_add(&b, omega0, s->blades[j].first, &o, e))
 			goto done;
 	}
-	int64_t p = slider_base(m, s);
+	int64_t p = bristle_base(m, s);
 	for (int k = 0; k < m->nfric; k++) {
 		int b2 = (k + 1) % m->nblades;
 		if (add_element(o.M, o.K, s->element_dof[k], s->blades[k].shroud_v,
 				s->blades[b2].shroud_v, &m->fric[k]) ||
-		    (m->fric[k].kt > 0 && add_sliders(o.M, o.K, s, k, b2, p, &m->fric[k]))) {
+		    (m->fric[k].kt > 0 && add_bristles(o.M, p, &m->fric[k]))) {
 			bl_fail(e, "assembly: out of memory");
 			goto done;
 		}
@@ -335,10 +331,9 @@ bl_system *bl_assemble(const bl_model *m, bl_err *e)
 	double omega0 = 2.0 * M_PI * m->rpm / 60.0;
 	s->omega0 = omega0;
 	s->n = layout(m, s);
-	if (matrices(m, s, omega0, e) || forces(m, s, omega0, e)) {
+	if (matrices(m, s, omega0, e) || forces(m, s, omega0, e) || contacts(m, s, omega0, e)) {
 		bl_system_free(s);
 		return NULL;
 	}
-	contacts(m, s, omega0);
 	return s;
 }

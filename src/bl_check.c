@@ -99,11 +99,9 @@ static int check_friction(const bl_friction_def *f, int k, bl_err *e)
 	if (!NONNEG(f->kt))
 		return bl_fail(e, "friction element %d: contact stiffness k_t = %g N/m: must be >= 0 (0: rigid contact)",
 			       k, f->kt);
-	if (f->kt > 0 && !POS(f->mp))
-		return bl_fail(e, "friction element %d: slider mass m_p = %g kg: must be > 0 with contact stiffness "
-			       "k_t = %g N/m", k, f->mp, f->kt);
-	if (f->kt == 0 && !NONNEG(f->mp))
-		return bl_fail(e, "friction element %d: slider mass m_p = %g kg: must be >= 0", k, f->mp);
+	if (f->kt > 0 && !f->law.slide)
+		return bl_fail(e, "friction element %d: contact stiffness k_t = %g N/m needs a friction law with a "
+			       "sliding characteristic (paper, tanh or coulomb), not %s", k, f->kt, f->law.name);
 	return 0;
 }
 

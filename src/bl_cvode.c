@@ -36,23 +36,11 @@ static const char *cv_flag_name(long f) { return CVodeGetReturnFlagName(f); }
 
 #define CV_TRY(call, what) do { int f_ = (call); if (f_ < 0) return bli_sun_fail(e, what, f_, cv_flag_name); } while (0)
 
-/* the order limit: measured on task 1 (bench_task1), 3 is fastest at loose,
-   4 at medium, 5 at tight tolerances */
-static int cv_max_order(const bl_run_opts *o)
-{
-	if (o->max_order > 0)
-		return o->max_order;
-	return o->rtol >= 1e-4 ? 3 : o->rtol >= 1e-7 ? 4 : 5;
-}
-
 static int cv_tolerances(bli_run *r, bl_err *e)
 {
 	N_Vector av = r->ytmp;
 	double *a = N_VGetArrayPointer(av);
-	for (int64_t k = 0; k < r->n; k++) {
-		a[k] = r->o->atol;
-		a[r->n + k] = r->atol_v;
-	}
+	bl_ode_tolerances(r->ode, r->o->atol, r->atol_v, a);
 	CV_TRY(CVodeSVtolerances(r->mem, r->o->rtol, av), "CVodeSVtolerances");
 	return 0;
 }
@@ -88,7 +76,7 @@ static int cv_create(bli_run *r, double t0, const double *y0, bl_err *e)
 	if (r->o->hmax > 0)
 		CV_TRY(CVodeSetMaxStep(r->mem, r->o->hmax), "CVodeSetMaxStep");
 	CV_TRY(CVodeSetMinStep(r->mem, bli_hmin(r->o)), "CVodeSetMinStep");
-	CV_TRY(CVodeSetMaxOrd(r->mem, cv_max_order(r->o)), "CVodeSetMaxOrd");
+	CV_TRY(CVodeSetMaxOrd(r->mem, bl_ode_max_order(r->ode, r->o)), "CVodeSetMaxOrd");
 	if (cv_linear_solver(r, e))
 		return -1;
 	CV_TRY(CVodeQuadInit(r->mem, cv_quad, r->yq), "CVodeQuadInit");

@@ -1,7 +1,10 @@
 /* bl_energy.c: energy bookkeeping. The power balance of the system
  *   d/dt (1/2 u^T M u + 1/2 q^T K q) = f.u - u^T B u - sum_X F_tX c_X
  * (G is skew and does no work; u^T f_fric = -sum F_t w^T u = -sum F_t c),
- * so E_kin + E_pot + D_visc + D_fric - W_exc stays at its initial value. The
+ * so E_kin + E_pot + D_visc + D_fric - W_exc stays at its initial value.
+ * An elastic contact stores 1/2 kt z^2 (the bristle dof's 1/2 u^T M u,
+ * moved from the kinetic to the potential energy) and dissipates F_t c -
+ * f_z z = kt^2 |c| z^2 / g, D_fric's share. The
  * three integrals are integrated by the solver as extra states from the rates
  * computed here.
  */
@@ -21,9 +24,20 @@ static double quad_form(const bl_csc *A, const double *x)
 	return s;
 }
 
+double bli_stored(const bl_ode *ode, const double *u)
+{
+	double E = 0.0;
+	for (int k = 0; k < ode->nc; k++)
+		if (ode->c[k].kt > 0) {
+			double z = u[ode->c[k].dof[ode->c[k].nd - 1]];
+			E += 0.5 * ode->c[k].kt * z * z;
+		}
+	return E;
+}
+
 double bli_kinetic(const bl_ode *ode, const double *u)
 {
-	return 0.5 * quad_form(ode->s->M, u);
+	return 0.5 * quad_form(ode->s->M, u) - bli_stored(ode, u);
 }
 
 double bli_potential(const bl_ode *ode, const double *q)
@@ -41,11 +55,8 @@ void bl_ode_power(bl_ode *ode, double t, const double *y, double out[3])
 		double F = ode->use_ref ? bl_force_eval_piece(f, t, ode->t_ref) : bl_force_eval(f, t);
 		pw += F * u[f->dof];
 	}
-	for (int k = 0; k < ode->nc; k++) {
-		const bli_contact *c = &ode->c[k];
-		double v = bli_slip(c, u);
-		pf += c->N * c->law->mu(c->law, v, NULL) * v;
-	}
+	for (int k = 0; k < ode->nc; k++)
+		pf += bli_contact_loss(&ode->c[k], u);
 	out[0] = pw;
 	out[1] = quad_form(s->B, u);
 	out[2] = pf;

@@ -2,25 +2,19 @@
  * (bl_extension.h). Each entry sets fields of the model; bl_assemble turns
  * them into equations of motion:
  *
- * contact-stiffness: per contact X a slider dof p_X of mass m_p, a spring
- *   k_t from the contact point v_s + arm phi_s to p_X, and law (31) on
- *   c_X = p_X' - v_e'. Stuck (|c_X| within c_r, where (31) is a viscous
- *   damper c_v = N F_r / c_r with c_v omega >> k_t), the shroud sees k_t in
- *   series with the element; in gross slip p_X hangs on k_t alone, a mode
- *   at f_p = sqrt(k_t / m_p) / 2 pi. m_p = k_t / (2 pi f_p)^2 with f_p =
- *   20 kHz by default: 150 f1 and 20 f2 of the reference blade, far above
- *   the band of interest, while the mass it adds (stuck: to m_e, slipping:
- *   to the shroud) is k_t / ((2 pi f_p)^2 m_e) = 6e-4 of m_e at k_t = 1e5
- *   N/m. With a law that does not fall (d = 0, tanh, Coulomb) results
- *   converge as O(m_p) (test_bl_extension: v2 differences 2.4e-3, 7.3e-4,
- *   1.0e-4 of the peak for f_p 5 -> 10 -> 20 -> 40 kHz). With the falling
- *   branch of (31) (d > 0) the slider mode has the negative damping
- *   N d (f_s - f_d) e^{-d|c|} in gross slip and grows at that over 2 m_p:
- *   the slider chatters and its slip velocity grows as m_p -> 0 (the
- *   displacements still settle), so m_p is a finite choice there, not a
- *   limit; f_p is a parameter for that reason.
- *   k_t -> infinity gives the base model once k_t >> c_v omega, c_v =
- *   N F_r / c_r the micro-slip damping of (31) (~3e6 N/m in task 1).
+ * contact-stiffness: each contact X of the element becomes elastic, a
+ *   LuGre-type (Dahl) bristle of stiffness k_t whose friction limit is the
+ *   law's sliding characteristic g(c) = N s(c) (bl_contact, bl_system.h):
+ *   F_t = k_t z, z' = c - k_t |c| z / g(c). Stuck (|F_t| < g, small c) the
+ *   contact is a spring k_t between the contact point and the element;
+ *   sliding steadily it gives law (31)'s outer branch. It differs from the
+ *   base model in what happens below c_r: (31) is a viscous damper c_v =
+ *   N F_r / c_r there and cannot hold a force at rest, the bristle holds
+ *   it elastically. No mass is added and the contact has no mode of its
+ *   own: the bristle is a first-order state with the rate k_t |c| / g,
+ *   so results depend smoothly on k_t (a fit can move it). k_t -> infinity
+ *   gives true Coulomb-Stribeck sticking, not the base model: kt = 0 is
+ *   the base model (off).
  * detuning-mass: dm added to m_s of one blade (or all), a point mass at the
  *   shroud centre (M and the centrifugal force; alpha, beta unchanged).
  * quadratic-damping: c_q on the shroud v of one blade (or all): the drag
@@ -35,12 +29,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-double bl_extension_slider_mass(double kt, double fp)
-{
-	double w = 2.0 * M_PI * fp;
-	return kt / (w * w);
-}
-
 /* Element range [*lo, *hi) from a 1-based number (0: all). */
 static int pick(int sel, int n, int *lo, int *hi, const char *what, bl_err *e)
 {
@@ -51,12 +39,10 @@ static int pick(int sel, int n, int *lo, int *hi, const char *what, bl_err *e)
 	return 0;
 }
 
-/* ---- contact-stiffness: p = {kt, fp, element} ---- */
+/* ---- contact-stiffness: p = {kt, element} ---- */
 static const bl_ext_param cs_param[] = {
-	{ "kt", "N/m", "tangential stiffness of each contact, in series with the slider",
+	{ "kt", "N/m", "tangential stiffness of each contact (its bristle)",
 	  1e5, 0, 0, 1e10, 1, 0, 1 },
-	{ "fp", "Hz", "slider frequency sqrt(k_t/m_p)/2pi, sets m_p; far above the band",
-	  2e4, 2e4, 1e3, 1e7, 1, 0, 0 },
 	{ "element", "", "friction element 1 ... N, or 0: all",
 	  0, 0, 0, 1e5, 0, 1, 0 },
 };
@@ -66,22 +52,19 @@ static int cs_apply(bl_model *m, const double *p, bl_err *e)
 	int lo = 0, hi = 0;
 	if (m->nfric == 0)
 		return bl_fail(e, "contact-stiffness: the model has no friction element");
-	if (pick((int)p[2], m->nfric, &lo, &hi, "friction element", e))
+	if (pick((int)p[1], m->nfric, &lo, &hi, "friction element", e))
 		return -1;
-	for (int k = lo; k < hi; k++) {
+	for (int k = lo; k < hi; k++)
 		m->fric[k].kt = p[0];
-		m->fric[k].mp = p[0] > 0 ? bl_extension_slider_mass(p[0], p[1]) : 0.0;
-	}
 	return 0;
 }
 
 static void cs_get(const bl_model *m, double *p)
 {
-	p[0] = 0, p[1] = cs_param[1].def, p[2] = 0;
+	p[0] = 0, p[1] = 0;
 	for (int k = 0; k < m->nfric; k++)
 		if (m->fric[k].kt > 0) {
 			p[0] = m->fric[k].kt;
-			p[1] = sqrt(m->fric[k].kt / m->fric[k].mp) / (2 * M_PI);
 			return;
 		}
 }
@@ -97,7 +80,7 @@ static int cs_active(const bl_model *m)
 static void cs_remove(bl_model *m)
 {
 	for (int k = 0; k < m->nfric; k++)
-		m->fric[k].kt = m->fric[k].mp = 0.0;
+		m->fric[k].kt = 0.0;
 }
 
 /* ---- detuning-mass: p = {dm, blade} ---- */
@@ -271,9 +254,9 @@ static void fp_remove(bl_model *m)
 }
 
 static const bl_extension catalogue[] = {
-	{ "contact-stiffness", "tangential contact elasticity: a spring k_t in series with each friction "
-	  "slider (Jenkins contact), so that a contact can truly stick",
-	  0, 3, cs_param, cs_apply, cs_get, cs_active, cs_remove },
+	{ "contact-stiffness", "tangential contact elasticity: each contact an elastic bristle k_t limited "
+	  "by the friction law (LuGre / Dahl type), so that a contact can truly stick",
+	  0, 2, cs_param, cs_apply, cs_get, cs_active, cs_remove },
 	{ "detuning-mass", "mistuning: a mass dm added to the shroud of one blade",
 	  0, 2, dm_param, dm_apply, dm_get, dm_active, dm_remove },
 	{ "quadratic-damping", "aerodynamic drag F = -c_q |v'| v' on the shrouds",

@@ -5,8 +5,9 @@
  * bl_blade_def and bl_friction_def, 0 = off) and bl_assemble builds it into
  * the equations of motion.
  *
- *   contact-stiffness   Jenkins contact: spring k_t in series with the
- *                       friction slider, so that a contact can truly stick
+ *   contact-stiffness   elastic contacts: a bristle of stiffness k_t
+ *                       (LuGre / Dahl type) limited by the friction law,
+ *                       so that a contact can truly stick
  *   detuning-mass       a mass added to one shroud (mistuning)
  *   quadratic-damping   aerodynamic drag -c_q |v'| v' on the shrouds
  *   sensor-offset       the sensor sees v + e phi (signal vsB)
@@ -38,7 +39,7 @@ typedef struct bl_ext_param {
 			       log p) */
 	int integer;        /* 1: a whole number (a blade or element number) */
 	int fit;            /* 1: a physical parameter a diagnose fits; 0: a
-			       setting it keeps (which blade, slider frequency) */
+			       setting it keeps (which blade or element) */
 } bl_ext_param;
 
 #define BL_EXT_MAXP 8
@@ -79,8 +80,5 @@ void bl_extension_defaults(const bl_extension *x, double *p);
 int bl_extension_apply(const bl_extension *x, bl_model *m, const double *p, bl_err *e);
 /* Removes every extension that adds physics (the core entry is left). */
 void bl_extension_remove_all(bl_model *m);
-
-/* Slider frequency of contact-stiffness: m_p = k_t / (2 pi f_p)^2. */
-double bl_extension_slider_mass(double kt, double fp);
 
 #endif

@@ -38,6 +38,18 @@ static double mu_paper(const bl_law *law, double c, double *dmu)
 	return (c > 0 ? 1.0 : -1.0) * (fd + (fs - fd) * ex);
 }
 
+/* sliding characteristic of (31): s = f_d + (f_s - f_d) e^{-d|c|} (the
+ * outer branch's magnitude, continued to c = 0: s(0) = f_s),
+ * ds/dc = -d (f_s - f_d) e^{-d|c|} sign c, the right one (c >= 0) at 0. */
+static double slide_paper(const bl_law *law, double c, double *ds)
+{
+	double fs = law->p[0], fd = law->p[1], d = law->p[2];
+	double ex = exp(-d * fabs(c));
+	if (ds)
+		*ds = -d * (fs - fd) * ex * (c >= 0 ? 1.0 : -1.0);
+	return fd + (fs - fd) * ex;
+}
+
 int bl_law_paper(bl_law *law, double fs, double fd, double d, double cr, bl_err *e)
 {
 	if (!(isfinite(fs) && isfinite(fd) && isfinite(d) && isfinite(cr)))
@@ -53,10 +65,20 @@ int bl_law_paper(bl_law *law, double fs, double fd, double d, double cr, bl_err 
 	law_clear(law, "paper");
 	law->p[0] = fs; law->p[1] = fd; law->p[2] = d; law->p[3] = cr;
 	law->mu = mu_paper;
+	law->slide = slide_paper;
 	law->nkinks = 2;
 	law->kinks[0] = -cr;
 	law->kinks[1] = cr;
 	return 0;
+}
+
+/* sliding characteristic of the tanh and Coulomb laws: s = f = p[0] */
+static double slide_const(const bl_law *law, double c, double *ds)
+{
+	(void)c;
+	if (ds)
+		*ds = 0.0;
+	return law->p[0];
 }
 
 /* ---- tanh law: mu = f tanh(c/c_eps), dmu/dc = (f/c_eps) (1 - tanh^2) ---- */
@@ -80,6 +102,7 @@ int bl_law_tanh(bl_law *law, double f, double ceps, bl_err *e)
 	law_clear(law, "tanh");
 	law->p[0] = f; law->p[1] = ceps;
 	law->mu = mu_tanh;
+	law->slide = slide_const;
 	return 0;
 }
 
@@ -108,6 +131,7 @@ int bl_law_coulomb(bl_law *law, double f, double eps, bl_err *e)
 	law_clear(law, "coulomb");
 	law->p[0] = f; law->p[1] = eps;
 	law->mu = mu_coulomb;
+	law->slide = slide_const;
 	law->nkinks = 2;
 	law->kinks[0] = -eps;
 	law->kinks[1] = eps;
@@ -127,6 +151,7 @@ void bl_law_none(bl_law *law)
 {
 	law_clear(law, "none");
 	law->mu = mu_none;
+	law->slide = slide_const;   /* f = p[0] = 0 */
 }
 
 /* ---- quadratic drag: mu = c |c|, dmu/dc = 2 |c| (continuous, so no kink) ---- */

@@ -163,7 +163,7 @@ static void energy_at(drv *d, const double *y, const double *quad, bl_energy *en
 {
 	bl_ode *ode = d->r.ode;
 	en->kin = bli_kinetic(ode, y + ode->n);
-	en->pot = bli_potential(ode, y);
+	en->pot = bli_potential(ode, y) + bli_stored(ode, y + ode->n);
 	en->work = quad[0];
 	en->visc = quad[1];
 	en->fric = quad[2];
@@ -184,7 +184,7 @@ static int deliver(drv *d, double t, const double *y, const double *quad)
 	for (int k = 0; k < ode->nc; k++) {
 		const bli_contact *c = &ode->c[k];
 		d->slip[k] = bli_slip(c, y + ode->n);
-		d->ftan[k] = c->N * c->law->mu(c->law, d->slip[k], NULL);
+		d->ftan[k] = bli_contact_force(c, y + ode->n, NULL);
 	}
 	info.ncontacts = ode->nc;
 	info.slip = d->slip;
@@ -217,19 +217,25 @@ static int setup_roots(bli_run *r, bl_err *e)
 	bl_ode *ode = r->ode;
 	int nr = 0;
 	for (int k = 0; k < ode->nc; k++)
-		nr += ode->c[k].law->nkinks;
+		nr += ode->c[k].kt > 0 ? 1 : ode->c[k].law->nkinks;
 	if (nr == 0)
 		return 0;
 	r->rc = malloc((size_t)nr * sizeof(int));
 	r->rv = malloc((size_t)nr * sizeof(double));
 	if (!r->rc || !r->rv)
 		return bl_fail(e, "out of memory (events)");
-	for (int k = 0; k < ode->nc; k++)
+	for (int k = 0; k < ode->nc; k++) {
+		if (ode->c[k].kt > 0) {   /* elastic: |c| and s(c) kink at c = 0 */
+			r->rc[r->nroots] = k;
+			r->rv[r->nroots++] = 0.0;
+			continue;
+		}
 		for (int j = 0; j < ode->c[k].law->nkinks; j++) {
 			r->rc[r->nroots] = k;
 			r->rv[r->nroots] = ode->c[k].law->kinks[j];
 			r->nroots++;
 		}
+	}
 	return 0;
 }
 
@@ -262,7 +268,7 @@ static int check_opts(const bl_run_opts *o, bl_err *e)
 /* Names state component k (k < n: displacement of dof k, else its
  * velocity) as the signal that records it: v2 / vdot2 for blade 2's shroud,
  * phi2_3 for node 3, ve1 for friction element 1; other dofs (modal
- * coordinates of a reduction, sliders) by number. */
+ * coordinates of a reduction) by number; a bristle by its contact. */
 static void state_name(const bl_system *s, int64_t k, char *buf, size_t len)
 {
 	int64_t n = s->n, d = k % n;
@@ -284,6 +290,13 @@ static void state_name(const bl_system *s, int64_t k, char *buf, size_t len)
 		return;
 	}
 	const char *what = k < n ? "displacement" : "velocity";
+	for (int c = 0; c < s->ncontacts; c++)
+		if (s->contacts[c].kt > 0 && s->contacts[c].dof_z == d) {
+			snprintf(buf, len, "%s of contact %c of friction element %d (contact stiffness, dof %lld)",
+				 k < n ? "the integral of the bristle deflection" : "the bristle deflection z",
+				 s->contacts[c].side, s->contacts[c].element + 1, (long long)d);
+			return;
+		}
 	for (int e = 0; e < s->nelements; e++)
 		if (s->element_dof[e] == d) {
 			snprintf(buf, len, "the %s of ve%d (friction element %d, dof %lld)", what, e + 1, e + 1,
@@ -472,7 +485,7 @@ int bl_integrate(const bl_system *s, const bl_run_opts *o, bl_output_fn out, voi
 				 k < n ? "displacement" : "velocity", (long long)(k % n));
 			goto done;
 		}
-	d.e0 = bli_kinetic(d.r.ode, y0 + n) + bli_potential(d.r.ode, y0);
+	d.e0 = bli_kinetic(d.r.ode, y0 + n) + bli_potential(d.r.ode, y0) + bli_stored(d.r.ode, y0 + n);
 	if (o->events && setup_roots(&d.r, e))
 		goto done;
 	if (SUNContext_Create(NULL, &d.r.ctx) != 0) {

@@ -90,7 +90,13 @@ typedef struct bl_run_opts {
 				   models have lightly damped FE modes up to tens
 				   of kHz on which BDF 4 and 5 (A(alpha) stable, 73
 				   and 52 degrees) go unstable and crawl unless the
-				   tolerance makes them resolve those modes anyway */
+				   tolerance makes them resolve those modes
+				   anyway. With elastic contacts (contact
+				   stiffness) 2 at every rtol: a stuck bristle
+				   is an undamped spring, the contact modes it
+				   makes grow under BDF 3-5 at long steps, and
+				   the bristle turns that into a spurious creep
+				   (A-stable BDF 2 does not; test_bl_extension) */
 	double t0, t1;          /* time span, t1 > t0 */
 	const double *tout;     /* ntout output times, ascending, in [t0, t1]; or NULL */
 	int ntout;
@@ -138,6 +144,15 @@ int bl_ode_jac_times(bl_ode *ode, double t, const double *y, const double *v, do
 /* Newton system: set up (I - gamma J(y)), then solve (I - gamma J) x = b. */
 int bl_ode_newton_setup(bl_ode *ode, double gamma, const double *y, bl_err *e);
 int bl_ode_newton_solve(bl_ode *ode, const double *b, double *x);
+/* Absolute tolerances a[2n] for y = [q; u]: atol on q, atol_v on u, but
+ * atol on the velocity of an elastic contact's bristle dof (z, a
+ * deflection in m) and none (1e30) on its displacement (the integral of z,
+ * which no equation uses). */
+void bl_ode_tolerances(const bl_ode *ode, double atol, double atol_v, double *a);
+/* The highest BDF order for o on this system (bl_run_opts.max_order;
+ * measured on task 1, bench_task1: 3 is fastest at loose, 4 at medium, 5
+ * at tight tolerances). */
+int bl_ode_max_order(const bl_ode *ode, const bl_run_opts *o);
 /* Energy rates at (t, y): out[0] = f.u, out[1] = u^T B u, out[2] = sum F_t c. */
 void bl_ode_power(bl_ode *ode, double t, const double *y, double out[3]);
 

@@ -1,9 +1,11 @@
 /* bl_jac.c: the analytic Jacobian of the first-order form,
- *   J = [[0, I], [-M^{-1} K, -M^{-1} C']],  C' = B + G + sum_X N_X mu'(c_X) w_X w_X^T,
- * (f_fric = -sum N mu(c) w, c = w^T u, so d f_fric / du = -sum N mu' w w^T),
+ *   J = [[0, I], [-M^{-1} K, -M^{-1} C']],  C' = B + G + sum_X C'_X,
+ * C'_X = N_X mu'(c_X) w_X w_X^T for a rigid contact (f_fric = -sum N mu(c)
+ * w, c = w^T u, so d f_fric / du = -sum N mu' w w^T), and for an elastic
+ * one the block of bli_contact_jac over its slip and bristle dofs,
  * and the pattern of the reduced Newton matrix
  *   A = M + gamma C' + gamma^2 K,
- * the union of the patterns of M, B, G, K and the 3x3 block of each contact,
+ * the union of the patterns of M, B, G, K and the block of each contact,
  * fixed for the whole run so KLU analyses it once.
  */
 #include "bl_ode.h"
@@ -65,7 +67,7 @@ int bli_newton_pattern(bl_ode *ode, bl_err *e)
 {
 	const bl_system *s = ode->s;
 	int64_t n = ode->n;
-	int64_t cap = nnz_of(s->M) + nnz_of(s->B) + nnz_of(s->G) + nnz_of(s->K) + 9 * ode->nc + n;
+	int64_t cap = nnz_of(s->M) + nnz_of(s->B) + nnz_of(s->G) + nnz_of(s->K) + BLI_CJ * ode->nc + n;
 	ent *v = malloc((size_t)cap * sizeof *v);
 	if (!v) return bl_fail(e, "out of memory (Newton pattern)");
 	int64_t k = 0;
@@ -89,7 +91,7 @@ int bli_newton_pattern(bl_ode *ode, bl_err *e)
 	ode->Ap = calloc((size_t)(n + 1), sizeof(int64_t));
 	ode->Ai = malloc((size_t)nz * sizeof(int64_t));
 	ode->Ax = malloc((size_t)nz * sizeof(double));
-	ode->mapF = malloc((size_t)(9 * ode->nc + 1) * sizeof(int64_t));
+	ode->mapF = malloc((size_t)(BLI_CJ * ode->nc + 1) * sizeof(int64_t));
 	if (!ode->Ap || !ode->Ai || !ode->Ax || !ode->mapF) {
 		free(v);
 		return bl_fail(e, "out of memory (Newton pattern)");
@@ -108,9 +110,9 @@ int bli_newton_pattern(bl_ode *ode, bl_err *e)
 	if (!ode->mapM || !ode->mapB || !ode->mapG || !ode->mapK)
 		return bl_fail(e, "out of memory (Newton pattern)");
 	for (int c = 0; c < ode->nc; c++)
-		for (int a = 0; a < 3; a++)
-			for (int b = 0; b < 3; b++)
-				ode->mapF[9 * c + 3 * a + b] = (a < ode->c[c].nd && b < ode->c[c].nd)
+		for (int a = 0; a < 4; a++)
+			for (int b = 0; b < 4; b++)
+				ode->mapF[BLI_CJ * c + 4 * a + b] = (a < ode->c[c].nd && b < ode->c[c].nd)
 					? find_pos(ode, ode->c[c].dof[a], ode->c[c].dof[b]) : -1;
 	ode->Asym = klu_l_analyze(n, ode->Ap, ode->Ai, &ode->kc);
 	if (!ode->Asym)
@@ -128,14 +130,12 @@ void bli_newton_free(bl_ode *ode)
 	ode->Ax = NULL;
 }
 
-/* The Jacobian's only state dependence: mu'(c_X) at the slip of y. */
+/* The Jacobian's only state dependence: the contacts' blocks at y. */
 void bli_jac_eval(bl_ode *ode, const double *y)
 {
 	const double *u = y + ode->n;
-	for (int k = 0; k < ode->nc; k++) {
-		const bli_contact *c = &ode->c[k];
-		(void)c->law->mu(c->law, bli_slip(c, u), &ode->dmu[k]);
-	}
+	for (int k = 0; k < ode->nc; k++)
+		bli_contact_jac(&ode->c[k], u, &ode->cj[BLI_CJ * k]);
 	ode->njac++;
 }
 
@@ -146,7 +146,7 @@ static void add_scaled(double *Ax, const int64_t *map, const bl_csc *A, double a
 		Ax[map[p]] += a * A->x[p];
 }
 
-/* A = M + gamma (B + G + sum N mu' w w^T) + gamma^2 K, then KLU (re)factor. */
+/* A = M + gamma (B + G + sum C'_X) + gamma^2 K, then KLU (re)factor. */
 int bli_newton_factor(bl_ode *ode, double gamma, bl_err *e)
 {
 	const bl_system *s = ode->s;
@@ -157,11 +157,11 @@ int bli_newton_factor(bl_ode *ode, double gamma, bl_err *e)
 	add_scaled(ode->Ax, ode->mapG, s->G, gamma);
 	add_scaled(ode->Ax, ode->mapK, s->K, gamma * gamma);
 	for (int k = 0; k < ode->nc; k++) {
-		const bli_contact *c = &ode->c[k];
-		double g = gamma * c->N * ode->dmu[k];
-		for (int a = 0; a < c->nd; a++)
-			for (int b = 0; b < c->nd; b++)
-				ode->Ax[ode->mapF[9 * k + 3 * a + b]] += g * c->w[a] * c->w[b];
+		const double *cj = &ode->cj[BLI_CJ * k];
+		const int64_t *map = &ode->mapF[BLI_CJ * k];
+		for (int a = 0; a < ode->c[k].nd; a++)
+			for (int b = 0; b < ode->c[k].nd; b++)
+				ode->Ax[map[4 * a + b]] += gamma * cj[4 * a + b];
 	}
 	ode->gamma = gamma;
 	ode->nsetup++;
@@ -221,9 +221,10 @@ int bl_ode_jac_times(bl_ode *ode, double t, const double *y, const double *v, do
 	bli_spmv(s->G, -1.0, v + n, r);
 	for (int k = 0; k < ode->nc; k++) {
 		const bli_contact *c = &ode->c[k];
-		double g = c->N * ode->dmu[k] * bli_slip(c, v + n);
+		const double *cj = &ode->cj[BLI_CJ * k];
 		for (int a = 0; a < c->nd; a++)
-			r[c->dof[a]] -= g * c->w[a];
+			for (int b = 0; b < c->nd; b++)
+				r[c->dof[a]] -= cj[4 * a + b] * v[n + c->dof[b]];
 	}
 	if (klu_l_solve(ode->Msym, ode->Mnum, n, 1, r, &ode->kc) != 1)
 		return -1;

@@ -325,12 +325,89 @@ fail:
 	return NULL;
 }
 
+/* The leading n x n block of A. */
+static bl_csc *leading(const bl_csc *A, int64_t n)
+{
+	bl_csc *B = bl_csc_copy(A);
+	if (!B)
+		return NULL;
+	int64_t nz = 0;
+	for (int64_t j = 0; j < n; j++) {
+		int64_t p0 = B->p[j];
+		B->p[j] = nz;
+		for (int64_t p = p0; p < A->p[j + 1]; p++)
+			if (A->i[p] < n) {
+				B->i[nz] = A->i[p];
+				B->x[nz++] = A->x[p];
+			}
+	}
+	B->p[n] = nz;
+	B->m = B->n = n;
+	return B;
+}
+
+/* Bristle dofs of elastic contacts (the last dofs): the contacts are not in
+ * the eigenproblem, so neither are they (with mass and no stiffness they
+ * would be modes at 0 Hz). Returns how many. */
+static int64_t bristles(const bl_system *s)
+{
+	int64_t nb = 0;
+	for (int c = 0; c < s->ncontacts; c++)
+		nb += s->contacts[c].kt > 0;
+	return nb;
+}
+
+static bl_modes *modal_of(const bl_system *s, int nmodes, int method, bl_err *e);
+
+/* Modes of s without its nb trailing bristle dofs, shapes padded with 0. */
+static bl_modes *modal_rigid(const bl_system *s, int64_t nb, int nmodes, int method, bl_err *e)
+{
+	int64_t n = s->n - nb;
+	for (int c = 0; c < s->ncontacts; c++)
+		if (s->contacts[c].kt > 0 && s->contacts[c].dof_z < n) {
+			bl_fail(e, "modal analysis: bristle dof %lld is not among the last dofs",
+				(long long)s->contacts[c].dof_z);
+			return NULL;
+		}
+	bl_system t = *s;
+	t.n = n;
+	t.ncontacts = 0;
+	t.M = leading(s->M, n), t.K = leading(s->K, n), t.B = leading(s->B, n), t.G = leading(s->G, n);
+	bl_modes *r = NULL, *md = NULL;
+	if (!t.M || !t.K || !t.B || !t.G)
+		bl_fail(e, "modal analysis: out of memory");
+	else
+		md = modal_of(&t, nmodes, method, e);
+	if (md && !(r = modes_new(md->n, s->n)))
+		bl_fail(e, "modal analysis: out of memory");
+	if (r) {
+		memcpy(r->freq_hz, md->freq_hz, (size_t)md->n * sizeof *r->freq_hz);
+		memcpy(r->damping, md->damping, (size_t)md->n * sizeof *r->damping);
+		memcpy(r->type, md->type, (size_t)md->n * sizeof *r->type);
+		memcpy(r->bend_share, md->bend_share, (size_t)md->n * sizeof *r->bend_share);
+		for (int k = 0; k < md->n; k++)
+			memcpy(r->shapes + (size_t)k * (size_t)s->n, md->shapes + (size_t)k * (size_t)n,
+			       (size_t)n * sizeof *r->shapes);
+	}
+	bl_modes_free(md);
+	bl_csc_free(t.M); bl_csc_free(t.K); bl_csc_free(t.B); bl_csc_free(t.G);
+	return r;
+}
+
 bl_modes *bl_modal_method(const bl_system *s, int nmodes, int method, bl_err *e)
 {
 	if (!s || !s->M || !s->K || !s->B || !s->G) {
 		bl_fail(e, "modal analysis: no assembled system");
 		return NULL;
 	}
+	int64_t nb = bristles(s);
+	if (nb > 0 && nb < s->n)
+		return modal_rigid(s, nb, nmodes, method, e);
+	return modal_of(s, nmodes, method, e);
+}
+
+static bl_modes *modal_of(const bl_system *s, int nmodes, int method, bl_err *e)
+{
 	if (nmodes < 1) {
 		bl_fail(e, "number of modes %d: must be >= 1", nmodes);
 		return NULL;

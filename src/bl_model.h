@@ -66,12 +66,11 @@ typedef struct bl_friction_def {
 	double Fp;      /* static pull, N */
 	bl_law law;     /* friction law of both contacts */
 	/* contact-stiffness extension (bl_extension.h); kt = 0 is off: the
-	 * law acts at the shroud's contact point itself (rigid contact). With
-	 * kt > 0 each contact X gets a slider dof p_X of mass mp (> 0), a
-	 * spring kt between the contact point v_s + arm phi_s and p_X, and
-	 * the law acts on c_X = p_X' - v_e' (a Jenkins element). */
+	 * law acts on the slip velocity itself (rigid contact). With kt > 0
+	 * each contact is elastic, F_t = kt z with the bristle deflection z of
+	 * bl_contact (bl_system.h), limited by the law's sliding
+	 * characteristic: it can stick. */
 	double kt;      /* tangential contact stiffness, N/m (>= 0) */
-	double mp;      /* slider mass, kg (> 0 when kt > 0) */
 } bl_friction_def;
 
 typedef enum { BL_DAMP_NONE, BL_DAMP_RATIO, BL_DAMP_ALPHABETA } bl_damp_kind;

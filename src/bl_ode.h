@@ -7,14 +7,19 @@
 #include "bl_integrate.h"
 #include <klu.h>
 
-/* One contact X, c_X = sum_k w[k] u[dof[k]] over its (up to 3) dofs. */
+/* One contact X, c_X = sum_k w[k] u[dof[k]] over its (up to 3) slip dofs,
+ * then, for an elastic contact (kt > 0), its bristle dof with w = 0 and
+ * z = u[dof[nd - 1]] (bl_contact in bl_system.h). */
 typedef struct bli_contact {
-	int nd;                 /* dofs present (dof index >= 0) */
-	int64_t dof[3];
-	double w[3];            /* 1, arm, -1 */
+	int nd;                 /* dofs present (dof index >= 0), the bristle's included */
+	int64_t dof[4];
+	double w[4];            /* 1, arm, -1; 0 on the bristle dof */
 	double N;               /* normal force */
 	const bl_law *law;
+	double kt;              /* > 0: elastic contact */
 } bli_contact;
+
+#define BLI_CJ 16               /* entries of a contact's Jacobian block (4 x 4) */
 
 struct bl_ode {
 	const bl_system *s;
@@ -26,12 +31,13 @@ struct bl_ode {
 	/* contacts */
 	int nc;
 	bli_contact *c;
-	double *dmu;            /* mu'(c_X) at the last Jacobian evaluation */
+	double *cj;             /* BLI_CJ per contact: its block of C' at the last
+				   Jacobian evaluation, cj[4 a + b] = -dr_a/du_b */
 	/* Newton matrix A = M + gamma (B + G + F) + gamma^2 K on a fixed pattern */
 	int64_t *Ap, *Ai;
 	double *Ax;
 	int64_t *mapM, *mapB, *mapG, *mapK; /* entry of each source in Ax */
-	int64_t *mapF;          /* 9 per contact (k*3+l), -1 if absent */
+	int64_t *mapF;          /* BLI_CJ per contact (4 a + b), -1 if absent */
 	klu_l_symbolic *Asym;
 	klu_l_numeric *Anum;
 	double gamma;
@@ -69,6 +75,18 @@ static inline double bli_slip(const bli_contact *c, const double *u)
 	return v;
 }
 
+/* Contact c at velocities u: returns its tangential force F_t (N mu(c), or
+ * kt z of an elastic contact); *fz (if not NULL) the force on the bristle
+ * dof, kt c - kt^2 |c| z / g(c), 0 for a rigid contact. The generalized
+ * forces are -w_a F_t on the slip dofs and *fz on the bristle dof. */
+double bli_contact_force(const bli_contact *c, const double *u, double *fz);
+/* Its block of C' = -dr/du over its nd dofs, cj[4 a + b]. */
+void bli_contact_jac(const bli_contact *c, const double *u, double *cj);
+/* Its dissipation rate, F_t c - fz z (>= 0): the power the structure gives
+ * the contact less the rate of the energy stored in it. */
+double bli_contact_loss(const bli_contact *c, const double *u);
+/* Energy stored in the elastic contacts, sum 1/2 kt z^2. */
+double bli_stored(const bl_ode *ode, const double *u);
 /* sum of f(t) over the forces into r (adds) */
 void bli_force_add(bl_ode *ode, double t, double *r);
 /* Newton matrix: friction derivatives at y, numeric assembly + factorization */
@@ -77,7 +95,8 @@ int bli_newton_factor(bl_ode *ode, double gamma, bl_err *e);
 /* pattern of the Newton matrix (bl_jac.c), built once by bl_ode_new */
 int bli_newton_pattern(bl_ode *ode, bl_err *e);
 void bli_newton_free(bl_ode *ode);
-/* energies */
+/* energies: 1/2 u^T M u without the bristle dofs (their 1/2 kt z^2 is
+ * bli_stored, reported as potential energy) */
 double bli_kinetic(const bl_ode *ode, const double *u);
 double bli_potential(const bl_ode *ode, const double *q);
 

@@ -116,7 +116,7 @@ static int check_system(const bl_system *s, const int *owner, bl_err *e)
 	for (int c = 0; c < s->ncontacts; c++) {
 		const bl_contact *x = &s->contacts[c];
 		if (interior(s, owner, x->dof_v) || interior(s, owner, x->dof_phi) ||
-		    interior(s, owner, x->dof_e))
+		    interior(s, owner, x->dof_e) || (x->kt > 0 && interior(s, owner, x->dof_z)))
 			return bl_fail(e, "reduce: contact %d acts on an interior blade dof", c + 1);
 	}
 	for (int f = 0; f < s->nforces; f++)
@@ -394,6 +394,8 @@ static int copy_meta(const bl_system *s, const bl_reduction *r, bl_system *rs)
 		x->dof_v = x->dof_v >= 0 ? r->map[x->dof_v] : -1;
 		x->dof_phi = x->dof_phi >= 0 ? r->map[x->dof_phi] : -1;
 		x->dof_e = x->dof_e >= 0 ? r->map[x->dof_e] : -1;
+		if (x->kt > 0)
+			x->dof_z = r->map[x->dof_z];
 		if (s->laws && x->law >= s->laws && x->law < s->laws + ne)
 			x->law = rs->laws + (x->law - s->laws); /* else shared, owned elsewhere */
 	}

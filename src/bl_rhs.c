@@ -3,7 +3,9 @@
  *   q' = u,
  *   u' = M^{-1} r,  r = f(t) + f_fric(u) - (B + G) u - K q,
  * with f_fric = -sum_X N_X mu(c_X) w_X (MODEL.md section 5: -F_t on v_s,
- * -arm F_t on phi_s, +F_t on v_e). M is factored once by KLU.
+ * -arm F_t on phi_s, +F_t on v_e), and for an elastic contact F_t = kt z
+ * with its bristle's row kt z' = kt c - kt^2 |c| z / g(c) (bl_system.h).
+ * M is factored once by KLU.
  */
 #include "bl_ode.h"
 #include <math.h>
@@ -31,8 +33,8 @@ static int setup_contacts(bl_ode *ode, bl_err *e)
 	if (ode->nc == 0)
 		return 0;
 	ode->c = calloc((size_t)ode->nc, sizeof *ode->c);
-	ode->dmu = calloc((size_t)ode->nc, sizeof *ode->dmu);
-	if (!ode->c || !ode->dmu)
+	ode->cj = calloc((size_t)ode->nc * BLI_CJ, sizeof *ode->cj);
+	if (!ode->c || !ode->cj)
 		return bl_fail(e, "out of memory (contacts)");
 	for (int k = 0; k < ode->nc; k++) {
 		const bl_contact *ct = &s->contacts[k];
@@ -55,6 +57,17 @@ static int setup_contacts(bl_ode *ode, bl_err *e)
 		}
 		c->N = ct->normal;
 		c->law = ct->law;
+		if (ct->kt > 0) {
+			if (ct->dof_z < 0 || ct->dof_z >= s->n)
+				return bl_fail(e, "contact %d: bristle dof %lld out of range (n = %lld)", k,
+						(long long)ct->dof_z, (long long)s->n);
+			if (!ct->law->slide || !(ct->normal * ct->law->slide(ct->law, 0.0, NULL) > 0))
+				return bl_fail(e, "contact %d: an elastic contact needs a friction limit N s(0) > 0", k);
+			c->kt = ct->kt;
+			c->dof[c->nd] = ct->dof_z;
+			c->w[c->nd] = 0.0;
+			c->nd++;
+		}
 	}
 	return 0;
 }
@@ -119,10 +132,87 @@ void bl_ode_free(bl_ode *ode)
 	if (ode->Mnum) klu_l_free_numeric(&ode->Mnum, &ode->kc);
 	if (ode->Msym) klu_l_free_symbolic(&ode->Msym, &ode->kc);
 	free(ode->c);
-	free(ode->dmu);
+	free(ode->cj);
 	free(ode->r);
 	free(ode->wk);
 	free(ode);
+}
+
+/* phi(c) = |c| / g(c), g = N s(c) the friction limit, and dphi/dc (the
+ * right derivative at c = 0, as s gives it) */
+static double bristle_phi(const bli_contact *c, double v, double *dphi)
+{
+	double ds, g = c->N * c->law->slide(c->law, v, &ds);
+	if (dphi)
+		*dphi = (v >= 0 ? 1.0 : -1.0) / g - fabs(v) * c->N * ds / (g * g);
+	return fabs(v) / g;
+}
+
+double bli_contact_force(const bli_contact *c, const double *u, double *fz)
+{
+	double v = bli_slip(c, u);
+	if (!(c->kt > 0)) {
+		if (fz)
+			*fz = 0.0;
+		return c->N * c->law->mu(c->law, v, NULL);
+	}
+	double z = u[c->dof[c->nd - 1]];
+	if (fz)
+		*fz = c->kt * (v - c->kt * bristle_phi(c, v, NULL) * z);
+	return c->kt * z;
+}
+
+/* rigid: C'_ab = N mu'(c) w_a w_b. Elastic, s slip dofs a, b and the
+ * bristle dof z: C'_az = kt w_a, C'_zb = (-kt + kt^2 z phi'(c)) w_b,
+ * C'_zz = kt^2 phi(c). */
+void bli_contact_jac(const bli_contact *c, const double *u, double *cj)
+{
+	double v = bli_slip(c, u);
+	memset(cj, 0, BLI_CJ * sizeof *cj);
+	if (!(c->kt > 0)) {
+		double dmu;
+		(void)c->law->mu(c->law, v, &dmu);
+		for (int a = 0; a < c->nd; a++)
+			for (int b = 0; b < c->nd; b++)
+				cj[4 * a + b] = c->N * dmu * c->w[a] * c->w[b];
+		return;
+	}
+	int zi = c->nd - 1;
+	double dphi, phi = bristle_phi(c, v, &dphi), z = u[c->dof[zi]], kt = c->kt;
+	for (int a = 0; a < zi; a++) {
+		cj[4 * a + zi] = kt * c->w[a];
+		cj[4 * zi + a] = (-kt + kt * kt * z * dphi) * c->w[a];
+	}
+	cj[4 * zi + zi] = kt * kt * phi;
+}
+
+double bli_contact_loss(const bli_contact *c, const double *u)
+{
+	double fz, F = bli_contact_force(c, u, &fz);
+	double z = c->kt > 0 ? u[c->dof[c->nd - 1]] : 0.0;
+	return F * bli_slip(c, u) - fz * z;
+}
+
+void bl_ode_tolerances(const bl_ode *ode, double atol, double atol_v, double *a)
+{
+	for (int64_t k = 0; k < ode->n; k++)
+		a[k] = atol, a[ode->n + k] = atol_v;
+	for (int k = 0; k < ode->nc; k++)
+		if (ode->c[k].kt > 0) {
+			int64_t d = ode->c[k].dof[ode->c[k].nd - 1];
+			a[d] = 1e30;
+			a[ode->n + d] = atol;
+		}
+}
+
+int bl_ode_max_order(const bl_ode *ode, const bl_run_opts *o)
+{
+	if (o->max_order > 0)
+		return o->max_order;
+	for (int k = 0; k < ode->nc; k++)
+		if (ode->c[k].kt > 0)
+			return 2;
+	return o->rtol >= 1e-4 ? 3 : o->rtol >= 1e-7 ? 4 : 5;
 }
 
 void bli_force_add(bl_ode *ode, double t, double *r)
@@ -161,9 +251,11 @@ int bl_ode_rhs(bl_ode *ode, double t, const double *y, double *ydot)
 	bli_force_add(ode, t, r);
 	for (int k = 0; k < ode->nc; k++) {
 		const bli_contact *c = &ode->c[k];
-		double F = c->N * c->law->mu(c->law, bli_slip(c, u), NULL);
+		double fz, F = bli_contact_force(c, u, &fz);
 		for (int l = 0; l < c->nd; l++)
 			r[c->dof[l]] -= c->w[l] * F;
+		if (c->kt > 0)
+			r[c->dof[c->nd - 1]] += fz;
 	}
 	bli_spmv(s->B, -1.0, u, r);
 	bli_spmv(s->G, -1.0, u, r);

@@ -169,14 +169,13 @@ static int cv_setup(cv *c, sens_run *r, const bl_run_opts *o, bl_err *e)
 		N_VConst(0.0, c->yS[k]);
 	double *a = N_VGetArrayPointer(c->av);
 	double av = o->atol_v > 0 ? o->atol_v : 1000 * o->atol;
-	for (int64_t i = 0; i < r->n; i++)
-		a[i] = o->atol, a[r->n + i] = av;
+	bl_ode_tolerances(r->ode, o->atol, av, a);
 	TRY(CVodeInit(c->mem, rhs, o->t0, c->y), "CVodeInit");
 	TRY(CVodeSetUserData(c->mem, r), "CVodeSetUserData");
 	TRY(CVodeSetErrHandlerFn(c->mem, sens_err, r), "CVodeSetErrHandlerFn");
 	TRY(CVodeSVtolerances(c->mem, o->rtol, c->av), "CVodeSVtolerances");
 	TRY(CVodeSetMaxNumSteps(c->mem, o->max_steps > 0 ? o->max_steps : 100000000L), "CVodeSetMaxNumSteps");
-	TRY(CVodeSetMaxOrd(c->mem, o->max_order > 0 ? o->max_order : o->rtol >= 1e-4 ? 3 : o->rtol >= 1e-7 ? 4 : 5),
+	TRY(CVodeSetMaxOrd(c->mem, bl_ode_max_order(r->ode, o)),
 	    "CVodeSetMaxOrd");
 	if (o->hmax > 0)
 		TRY(CVodeSetMaxStep(c->mem, o->hmax), "CVodeSetMaxStep");

@@ -63,6 +63,12 @@ struct bl_law {
 	/* slip velocities where mu is not smooth (e.g. -c_r, +c_r), at most 4 */
 	int nkinks;
 	double kinks[4];
+	/* s(c) >= 0: the sliding characteristic of the law without its
+	 * regularization at small slip (law (31): f_d + (f_s - f_d)
+	 * e^{-d|c|}; tanh and Coulomb: f), even in c; *ds = ds/dc (right
+	 * derivative at c = 0). The friction limit of a contact with
+	 * stiffness (bl_contact.kt). NULL: the law has none (drag). */
+	double (*slide)(const bl_law *law, double c, double *ds);
 };
 
 /* ---- contacts ---- */
@@ -70,7 +76,20 @@ struct bl_law {
  *   c = v_s' + arm * phi_s' - v_e'
  * arm = +r_A for contact A (blade k), -r_B for contact B (blade k+1).
  * Generalized forces of F_t = N mu(c): -F_t on v_s, -arm F_t on phi_s,
- * +F_t on v_e (MODEL.md section 5). */
+ * +F_t on v_e (MODEL.md section 5).
+ *
+ * With contact stiffness kt > 0 (the contact-stiffness extension) F_t is
+ * instead carried by an elastic bristle of deflection z (a LuGre-type
+ * contact without bristle damping, i.e. Dahl's model with the law's
+ * sliding characteristic g(c) = N s(c) as its friction limit):
+ *   F_t = kt z,   z' = c - kt |c| z / g(c).
+ * While |kt z| < g the contact is stuck elastically (z' = c: a spring kt);
+ * in steady sliding z -> g(c) sign(c) / kt and F_t -> N s(c) sign(c), law
+ * (31) beyond c_r. The power into the contact, F_t c = d/dt(1/2 kt z^2) +
+ * kt^2 |c| z^2 / g, stores and dissipates, never feeds the structure. z is
+ * the velocity of dof dof_z, an extension dof of mass kt and no stiffness:
+ * its equation kt z' = kt c - kt^2 |c| z / g is a row of M u' = r (the
+ * dof's displacement, the integral of z, does nothing). */
 typedef struct bl_contact {
 	int64_t dof_v;      /* shroud v */
 	int64_t dof_phi;    /* shroud phi */
@@ -78,6 +97,8 @@ typedef struct bl_contact {
 	double arm;
 	double normal;      /* N_X >= 0 */
 	const bl_law *law;  /* shared, owned by the model */
+	double kt;          /* contact stiffness, N/m; 0: the law acts on c directly */
+	int64_t dof_z;      /* kt > 0: the bristle dof (z = its velocity) */
 	int blade;          /* 0-based blade index */
 	int element;        /* 0-based friction element index */
 	char side;          /* 'A' or 'B' */
@@ -124,10 +145,10 @@ typedef struct bl_blade_dofs {
  * Element k (0-based) follows blade k; blades[].first and element_dof[]
  * give the positions.
  * Extension dofs come after all of these, outside every blade's range (a
- * blade reduction keeps them as they are): the slider p_A, p_B of each
- * friction element with contact stiffness (bl_friction_def.kt > 0), in
- * element order; contacts[].dof_v of that element's contacts points at
- * them (dof_phi = -1).
+ * blade reduction keeps them as they are): the bristle dofs z_A, z_B of
+ * each friction element with contact stiffness (bl_friction_def.kt > 0),
+ * in element order; contacts[].dof_z of that element's contacts points at
+ * them.
  * Contacts: 2 per friction element (A, B) in element order, then one drag
  * contact per blade with quadratic damping (side 'D', element -1,
  * dof_phi = dof_e = -1: against the ground). */

@@ -846,7 +846,7 @@ static const lfi_cmddef diag_cmds[] = {
 	  "a list of key value pairs. 'extension NAME off' takes it out again.\n\n"
 	  "  diagnose fit=0:0.2\n"
 	  "  extend contact-stiffness",
-	  KEYS("kt", "fp", "element", "dm", "blade", "cq", "e", "base") },
+	  KEYS("kt", "element", "dm", "blade", "cq", "e", "base") },
 };
 
 int sh_diag_register(lfi_interp *in)

@@ -44,7 +44,7 @@ bl_model *sh_diag_model_copy(const bl_model *m)
 }
 
 /* 1 if a and b have the same degrees of freedom: blades, elements,
- * friction elements and contact sliders. */
+ * friction elements and contact bristles. */
 static int same_mesh(const bl_model *a, const bl_model *b)
 {
 	if (a->nblades != b->nblades || a->nfric != b->nfric)
@@ -53,7 +53,7 @@ static int same_mesh(const bl_model *a, const bl_model *b)
 		if (a->blades[k].nel != b->blades[k].nel)
 			return 0;
 	for (int k = 0; k < a->nfric; k++)
-		if ((a->fric[k].kt > 0) != (b->fric[k].kt > 0))   /* slider dofs */
+		if ((a->fric[k].kt > 0) != (b->fric[k].kt > 0))   /* bristle dofs */
 			return 0;
 	return 1;
 }

@@ -35,7 +35,7 @@ static const char *fmt(lfi_interp *in, const bl_ext_param *q, double v, char *bu
 	return lfi_format_double(in, v, buf);
 }
 
-/* "kt 100000.0 fp 20000.0 element 0": the values as a list result. */
+/* "kt 100000.0 element 0": the values as a list result. */
 static void set_values(lfi_interp *in, const bl_extension *x, const double *p)
 {
 	char buf[64 * BL_EXT_MAXP] = "", num[32];
@@ -211,12 +211,18 @@ static const lfi_cmddef ext_cmds[] = {
 	  "pairs. A value outside the parameter's range is an error that gives the range. row, "
 	  "ring and reference make a new model: the blade extensions go, the friction ones stay "
 	  "with the friction elements of row and ring.\n\n"
-	  "contact-stiffness kt=N/M fp=HZ element=K: a spring k_t in series with each friction "
-	  "contact (a Jenkins contact), so that a contact can truly stick: each contact gets a slider "
-	  "of mass m_p = k_t / (2 pi f_p)^2 (f_p default 20000 Hz, far above the blade's lowest modes) "
-	  "tied by k_t to the shroud's contact point, and the friction law acts between the slider "
-	  "and the friction element. element=0 (default) is every element. kt=0 is the base model "
-	  "(a rigid contact).\n\n"
+	  "contact-stiffness kt=N/M element=K: tangential elasticity of each friction contact, so "
+	  "that a contact can truly stick: the contact force is carried by a bristle of stiffness "
+	  "k_t and deflection z (a LuGre-type contact without bristle damping, that is Dahl's model "
+	  "with a Stribeck curve), F_t = k_t z, dz/dt = c - k_t |c| z / g(c), where c is the slip "
+	  "velocity and g(c) = N s(c) the friction limit, s the sliding characteristic of the law "
+	  "(law (31): f_d + (f_s - f_d) exp(-d |c|), so s(0) = f_s; tanh and coulomb: f). Below the "
+	  "limit the contact holds its force as a spring k_t; sliding steadily it gives the law's "
+	  "force beyond c_r. The base law (31) instead is a viscous damper N F_r / c_r for |c| < c_r "
+	  "and holds no force at rest. The bristle adds a state, not a mass: no new mode, and the "
+	  "energy signals count 1/2 k_t z^2 as potential energy and the rest of the contact's power "
+	  "as friction dissipation. It needs a normal force (a pull F_p or a speed) and friction at "
+	  "rest. element=0 (default) is every element. kt=0 is the base model (a rigid contact).\n\n"
 	  "detuning-mass dm=KG blade=B: a mass added to the shroud of blade B (default 1; 0: all), in "
 	  "the mass matrix and the centrifugal force; the damping coefficients stay the blade's own.\n\n"
 	  "quadratic-damping cq=KG/M blade=B: aerodynamic drag F = -c_q |v'| v' on the shroud of "
@@ -227,7 +233,7 @@ static const lfi_cmddef ext_cmds[] = {
 	  "calibrate fits these.\n\n"
 	  "  extension contact-stiffness kt=2e5\n"
 	  "  extension detuning-mass dm=0.005 blade=2",
-	  KEYS("kt", "fp", "element", "dm", "blade", "cq", "e", "fs", "fd", "d", "cr") },
+	  KEYS("kt", "element", "dm", "blade", "cq", "e", "fs", "fd", "d", "cr") },
 	{ "extensions", sh_cmd_extensions, NULL, NULL,
 	  "extensions",
 	  "Lists the catalogue of model extensions: for each, whether it is on in the current model "

@@ -1,14 +1,14 @@
 /* test_bl_extension.c: the catalogue of model extensions (bl_extension.h)
  * against independent computations.
  *
- * contact-stiffness: with k_t large the response tends to the base model's
- *   (error ~ 1/k_t); as m_p -> 0 it converges (O(m_p), shown with a
- *   non-falling law); at small force the contact truly sticks (slip at the
- *   slider stays within c_r while the shroud moves) and the quasi-static
- *   stiffness seen by the shroud is the hand value below; the energy
- *   balance closes with the spring's energy in epot, checked against
- *   1/2 k_t (v_s + arm phi_s - p)^2 computed here, and the dissipation is
- *   >= 0 and non-decreasing.
+ * contact-stiffness: at small force the contact truly sticks and the
+ *   quasi-static stiffness seen by the shroud is the hand value below
+ *   (k_t in series with the torsion compliance), while the base law (31)
+ *   creeps; as k_t grows the response converges (to Coulomb-Stribeck
+ *   sticking); the energy balance closes with the bristles' energy in
+ *   epot, checked against 1/2 k_t z^2 computed here, and the dissipation
+ *   is >= 0 and non-decreasing. (The bristle itself against its analytic
+ *   solution, and its Jacobian: test_bl_contact_elastic.c.)
  * detuning-mass: f1 of the detuned blade drops as the Rayleigh quotient says
  *   to first order, delta f / f = -1/2 dm v_s^2 (mass-normalized mode), and
  *   the two blades' modes split.
@@ -57,18 +57,15 @@ static double quad(const bl_csc *A, const double *x)
 	return s;
 }
 
-/* Energy of the contact springs, from the definition: for each contact of
- * an element with a slider p (dof_v beyond the base system), 1/2 k_t
- * (v_s + arm phi_s - p)^2 with v_s, phi_s of the base contact. */
-static double spring_energy(const rec *r, const double *q, double kt)
+/* Energy of the contact bristles, from the definition: 1/2 k_t z^2 with z
+ * the velocity of each elastic contact's bristle dof. */
+static double spring_energy(const rec *r, const double *qd, double kt)
 {
 	double E = 0;
-	for (int c = 0; c < r->base->ncontacts; c++) {
-		const bl_contact *b = &r->base->contacts[c], *x = &r->sys->contacts[c];
-		if (x->dof_v < r->base->n)
-			continue;
-		double d = q[b->dof_v] + b->arm * q[b->dof_phi] - q[x->dof_v];
-		E += 0.5 * kt * d * d;
+	for (int c = 0; c < r->sys->ncontacts; c++) {
+		const bl_contact *x = &r->sys->contacts[c];
+		if (x->kt > 0)
+			E += 0.5 * kt * qd[x->dof_z] * qd[x->dof_z];
 	}
 	return E;
 }
@@ -93,7 +90,7 @@ static int on_out(void *ctx, double t, const double *q, const double *qd, const 
 	r->bal_max = fmax(r->bal_max, fabs(e->balance));
 	r->scale = fmax(r->scale, fmax(fabs(e->work), e->kin + e->pot));
 	if (r->base) {
-		double want = quad(r->base->K, q) + spring_energy(r, q, g_kt);
+		double want = quad(r->base->K, q) + spring_energy(r, qd, g_kt);
 		r->epot_err = fmax(r->epot_err, fabs(e->pot - want) / fmax(fabs(want), 1e-30));
 	}
 	return 0;
@@ -241,7 +238,7 @@ static void test_refused(void)
 	CHECK(bl_extension_apply(x, m, p, &e) < 0 && strstr(e.msg, "kt = -1") && strstr(e.msg, "(0, 1e+10]"),
 	      "contact-stiffness kt = -1 refused with the range");
 	bl_extension_defaults(x, p);
-	p[2] = 2;
+	p[1] = 2;
 	CHECK(bl_extension_apply(x, m, p, &e) < 0 && strstr(e.msg, "1 ... 1") && !x->active(m),
 	      "contact-stiffness on element 2 of a couple refused, the model unchanged");
 	x = bl_extension_find("detuning-mass");
@@ -255,10 +252,10 @@ static void test_refused(void)
 }
 
 /* ---- contact-stiffness ---- */
-/* max |v2 - v2 base| / peak over a task-1 window, for k_t. */
-static double cs_error(const rec *b, bl_model *m, double kt, double fp, rec *r, const char *what)
+/* max |v2 - v2 of b| / peak over the window of b, for k_t. */
+static double cs_error(const rec *b, bl_model *m, double kt, rec *r, const char *what)
 {
-	ext(m, "contact-stiffness", "kt", kt, "fp", fp);
+	ext(m, "contact-stiffness", "kt", kt, NULL, 0);
 	bl_system *s = build(m, what);
 	if (!s)
 		return NAN;
@@ -273,38 +270,37 @@ static double cs_error(const rec *b, bl_model *m, double kt, double fp, rec *r, 
 	return err / pk;
 }
 
-/* k_t -> infinity: the contact becomes rigid, the base model. With the
- * non-falling law (d = 0) and m_p fixed the error goes as 1/k_t. With the
- * falling law (d = 2) the slider chatters in gross slip (negative damping
- * N d (f_s - f_d) on the mode of m_p on k_t), so there the default f_p (m_p
- * growing with k_t) is used and the error shrinks more slowly. */
-static void cs_converge(double d, int fixed_mp, double kt0, double ratio, double last)
-{
-	static rec b, r;
-	char nm[256];
-	bl_model *m = task1(d);
-	bl_system *s0 = build(m, "contact-stiffness: base assembles");
-	rec_init(&b, s0->blades[1].shroud_v);
-	run(s0, CS_T, 1e-4, NULL, &b, "contact-stiffness: base task 1 runs");
-	double mp = bl_extension_slider_mass(1e5, 2e4), err[3], kt = kt0;
-	for (int k = 0; k < 3; k++, kt *= 10)
-		err[k] = cs_error(&b, m, kt, fixed_mp ? sqrt(kt / mp) / (2 * M_PI) : 2e4, &r,
-				  "contact-stiffness: task 1 runs");
-	printf("# contact-stiffness, task 1 (d = %g) over %g s, m_p %s: max |v2 - v2_base| / peak = %.3g (k_t %g), "
-	       "%.3g (%g), %.3g (%g)\n", d, CS_T, fixed_mp ? "fixed" : "from f_p = 20 kHz", err[0], kt0, err[1],
-	       10 * kt0, err[2], 100 * kt0);
-	snprintf(nm, sizeof nm, "contact-stiffness (d = %g): v2 tends to the base model's as k_t grows "
-		 "(error / %g per decade of k_t, < %g at %g N/m)", d, ratio, last, 100 * kt0);
-	tlib_check(err[0] > 1e-3 && err[1] < err[0] / ratio && err[2] < err[1] / ratio && err[2] < last, nm,
-		   "errors %.3g %.3g %.3g", err[0], err[1], err[2]);
-	bl_system_free(s0);
-	bl_model_free(m);
-}
-
+/* k_t -> infinity: the bristle's deflection g / k_t goes to 0 and the
+ * contact to Coulomb-Stribeck sticking (not the base model, whose (31) is
+ * a damper below c_r, though task 1 slips so much that the two are close):
+ * successive differences over decades of k_t shrink (about as
+ * 1/sqrt(k_t) here). */
 static void test_cs_converge(void)
 {
-	cs_converge(0.0, 1, 1e6, 3.0, 5e-3);
-	cs_converge(2.0, 0, 1e5, 2.0, 0.02);
+	static rec b, r, r0;
+	double kt = 1e6, err[3];
+	bl_model *m = task1(2.0);
+	bl_system *s0 = build(m, "contact-stiffness: base assembles");
+	rec_init(&r0, s0->blades[1].shroud_v);
+	run(s0, CS_T, 1e-4, NULL, &r0, "contact-stiffness: base task 1 runs");
+	ext(m, "contact-stiffness", "kt", kt, NULL, 0);
+	bl_system *s = build(m, "contact-stiffness: assembles");
+	rec_init(&b, s->blades[1].shroud_v);
+	run(s, CS_T, 1e-4, NULL, &b, "contact-stiffness: task 1 runs");
+	bl_system_free(s);
+	double ebase = cs_error(&r0, m, kt, &r, "contact-stiffness: task 1 runs");
+	for (int k = 0; k < 2; k++) {
+		kt *= 10;
+		err[k] = cs_error(&b, m, kt, &r, "contact-stiffness: task 1 runs");
+		memcpy(&b, &r, sizeof b);
+	}
+	printf("# contact-stiffness, task 1 over %g s: max |dv2| / peak between k_t 1e6 -> 1e7 %.3g, 1e7 -> 1e8 %.3g; "
+	       "1e6 against the base model %.3g\n", CS_T, err[0], err[1], ebase);
+	tlib_check(err[1] < err[0] / 2 && err[1] < 0.015 && err[0] > 1e-3,
+		   "contact-stiffness: v2 converges as k_t grows (differences / 2 per decade, < 1.5 % from 1e7 to "
+		   "1e8 N/m)", "%.3g %.3g, base %.3g", err[0], err[1], ebase);
+	bl_system_free(s0);
+	bl_model_free(m);
 }
 
 /* Energy: the spring's energy is in epot (checked against its definition
@@ -320,18 +316,20 @@ static void test_cs_energy(void)
 	bl_system *s = build(m, "contact-stiffness energy: assembles");
 	if (!s0 || !s)
 		return;
-	CHECK(s->n == s0->n + 2 && s->contacts[0].dof_v == s0->n && s->contacts[1].dof_v == s0->n + 1 &&
-	      s->contacts[0].dof_phi < 0 && s->contacts[0].dof_e == s0->element_dof[0],
-	      "contact-stiffness: sliders p_A, p_B after every base dof, c = p' - v_e'");
+	CHECK(s->n == s0->n + 2 && s->contacts[0].dof_z == s0->n && s->contacts[1].dof_z == s0->n + 1 &&
+	      s->contacts[0].kt == g_kt && s->contacts[0].dof_v == s0->contacts[0].dof_v &&
+	      s->contacts[1].dof_phi == s0->contacts[1].dof_phi && s->contacts[0].dof_e == s0->element_dof[0] &&
+	      bl_csc_get(s->M, s0->n, s0->n) == g_kt && bl_csc_get(s->K, s0->n, s0->n) == 0,
+	      "contact-stiffness: bristles z_A, z_B after every base dof (mass k_t, no stiffness), contacts in place");
 	rec_init(&r, s->blades[1].shroud_v);
 	r.base = s0;
 	run(s, 0.02, 1e-4, NULL, &r, "contact-stiffness energy: task 1 runs");
-	printf("# contact-stiffness energy: epot vs 1/2 q^T K0 q + 1/2 k_t d^2: max rel %.3g; balance %.3g of %.3g; "
+	printf("# contact-stiffness energy: epot vs 1/2 q^T K0 q + 1/2 k_t z^2: max rel %.3g; balance %.3g of %.3g; "
 	       "friction %.4g J, largest drop %.3g, min %.3g\n",
 	       r.epot_err, r.bal_max, r.scale, r.fric_prev, r.fric_drop, r.fric_min);
-	tlib_check(r.epot_err < 1e-9, "contact-stiffness: epot = base 1/2 q^T K q + 1/2 k_t (v_s + arm phi_s - p)^2 at every output",
+	tlib_check(r.epot_err < 1e-9, "contact-stiffness: epot = base 1/2 q^T K q + 1/2 k_t z^2 at every output",
 		   "max rel error %.3g", r.epot_err);
-	tlib_check(r.bal_max < 1e-5 * r.scale, "contact-stiffness: the energy balance closes (spring energy in epot)",
+	tlib_check(r.bal_max < 1e-5 * r.scale, "contact-stiffness: the energy balance closes (bristle energy in epot)",
 		   "balance %.3g of %.3g", r.bal_max, r.scale);
 	tlib_check(r.fric_min >= 0 && r.fric_drop <= 1e-12 * r.scale && r.fric_prev > 0,
 		   "contact-stiffness: friction dissipation >= 0 and non-decreasing",
@@ -341,89 +339,61 @@ static void test_cs_energy(void)
 	bl_model_free(m);
 }
 
-/* m_p -> 0 (f_p doubled: m_p / 4) with a law that does not fall (d = 0):
- * the differences shrink as O(m_p). With the falling law (d = 2) the slider
- * mode has negative damping N d (f_s - f_d) in gross slip and the slip
- * velocity grows with f_p (the displacements still settle): the default
- * f_p is a finite, documented choice, not a limit. */
-static void test_cs_mp(void)
+/* True stick and its stiffness. The couple at rest, F_p = 10 N, law (31)
+ * as in the reference, opposite forces F0 sin(2 pi f t) on the two shrouds
+ * at f = 0.5 Hz, small (F0 = 0.01 N: the contact force stays far below the
+ * friction limit N f_s ~ 9 N, so the bristle is elastic, |k_t z| / g <
+ * 1e-3). By antisymmetry v_e stays at 0 and each shroud sees,
+ * quasi-statically, its cantilever k_b = 3 E J_z / L^3, the spring k_e,
+ * and the stuck contact: k_t in series with the torsion compliance
+ * arm^2 / k_phi (k_phi = G J_k / L; the contact point is v + arm phi):
+ *   K = k_b + k_e + 1 / (1 / k_t + r_A^2 / k_phi).
+ * The base model's (31) is a damper c_v = N F_r / c_r below c_r and holds
+ * no force at rest: slower loading lets it creep towards k_b + k_e. */
+static double stick_k(bl_model *m, double freq, double kt, rec *r, const char *what)
 {
-	static rec b, r;
-	double fp[4] = { 5e3, 1e4, 2e4, 4e4 }, pk = 0, d[3];
-	bl_model *m = task1(0.0);
-	ext(m, "contact-stiffness", "kt", 1e5, "fp", fp[0]);
-	bl_system *s = build(m, "contact-stiffness m_p: assembles");
-	rec_init(&b, s->blades[1].shroud_v);
-	run(s, CS_T, 1e-4, NULL, &b, "contact-stiffness m_p: f_p = 5 kHz runs");
+	double F0 = 0.01;
+	m->exc.F0 = F0;
+	m->exc.freq = freq;
+	if (kt > 0)
+		ext(m, "contact-stiffness", "kt", kt, NULL, 0);
+	else
+		bl_extension_find("contact-stiffness")->remove(m);
+	bl_system *s = build(m, what);
+	if (!s)
+		return NAN;
+	rec_init(r, s->blades[0].shroud_v);
+	run(s, 0.25 / freq, 1e-3 / freq, NULL, r, what);
 	bl_system_free(s);
-	for (int i = 0; i < b.n; i++)
-		pk = fmax(pk, fabs(b.v[i]));
-	for (int k = 1; k < 4; k++) {
-		ext(m, "contact-stiffness", "kt", 1e5, "fp", fp[k]);
-		s = build(m, "contact-stiffness m_p: assembles");
-		rec_init(&r, s->blades[1].shroud_v);
-		run(s, CS_T, 1e-4, NULL, &r, "contact-stiffness m_p: runs");
-		d[k - 1] = 0;
-		for (int i = 0; i < b.n && i < r.n; i++)
-			d[k - 1] = fmax(d[k - 1], fabs(r.v[i] - b.v[i]) / pk);
-		memcpy(&b, &r, sizeof b);
-		bl_system_free(s);
-	}
-	printf("# contact-stiffness m_p -> 0 (d = 0, k_t 1e5): successive max |dv2| / peak %.3g %.3g %.3g (f_p 5 -> 10 -> 20 -> 40 kHz)\n",
-	       d[0], d[1], d[2]);
-	tlib_check(d[1] < d[0] / 2 && d[2] < d[1] / 2 && d[2] < 1e-3,
-		   "contact-stiffness: v2 converges as m_p -> 0 (differences shrink by > 2 per m_p / 4, < 1e-3 at 20 -> 40 kHz)",
-		   "%.3g %.3g %.3g", d[0], d[1], d[2]);
-	bl_model_free(m);
+	return F0 / r->v[r->n - 1];
 }
 
-/* True stick and its stiffness. The couple at rest, F_p = 10 N, c_r =
- * 1e-7 m/s (so (31) within c_r is a damper c_v = N F_r / c_r ~ 1e8 N s/m,
- * rigid against k_t at 0.5 Hz: c_v omega / k_t ~ 3e3), opposite forces
- * F0 sin(2 pi 0.5 t) on the two shrouds. By antisymmetry v_e stays at 0 and
- * each shroud sees, quasi-statically, its cantilever k_b = 3 E J_z / L^3,
- * the spring k_e, and the stuck contact: k_t in series with the torsion
- * compliance arm^2 / k_phi (k_phi = G J_k / L; the contact point is
- * v + arm phi):  K = k_b + k_e + 1 / (1 / k_t + r_A^2 / k_phi).
- * The base model's rigid contact instead gives k_b + k_e + k_phi / r_A^2. */
 static void test_cs_stick(void)
 {
-	static rec r, r0;
+	static rec r;
 	bl_err e;
 	bl_model *m = bl_model_reference(2, 0, 5, &e);
-	double kt = 1e5, F0 = 1.0, cr = 1e-7;
+	double kt = 1e5;
 	m->fric[0].Fp = 10.0;
-	bl_law_paper(&m->fric[0].law, 0.6, 0.3, 2.0, cr, &e);
 	m->exc.kind = BL_EXC_HARMONIC;
-	m->exc.F0 = F0;
-	m->exc.freq = 0.5;
 	m->exc.phase_given = 1;
 	m->exc.phase = M_PI;
 	const bl_blade_def *bd = &m->blades[0];
 	double L = 0.2, EJ = bd->mat.E * bd->sec[0].Jz, G = bd->mat.E / (2 * (1 + bd->mat.nu));
 	double kb = 3 * EJ / (L * L * L), kphi = G * bd->sec[0].Jk / L, rA = m->fric[0].rA, ke = m->fric[0].ke;
-	double K = kb + ke + 1.0 / (1.0 / kt + rA * rA / kphi), Krig = kb + ke + kphi / (rA * rA);
-	bl_system *s0 = build(m, "stick: base assembles");
-	ext(m, "contact-stiffness", "kt", kt, NULL, 0);
-	bl_system *s = build(m, "stick: assembles");
-	if (!s || !s0)
-		return;
-	rec_init(&r, s->blades[0].shroud_v);
-	rec_init(&r0, s0->blades[0].shroud_v);
-	run(s, 0.5, 1e-3, NULL, &r, "stick: 0.5 s at 0.5 Hz runs");
-	run(s0, 0.5, 1e-3, NULL, &r0, "stick: base runs");
-	double kseen = F0 / r.v[r.n - 1], kseen0 = F0 / r0.v[r0.n - 1];
-	printf("# stick: stiffness seen by shroud 1 at the force peak %.6g N/m, hand value %.6g (k_b %.6g, k_e %.6g, "
-	       "k_t %.3g in series with r^2/k_phi); base (rigid contact) %.6g, hand %.6g; max |slip A| %.3g m/s "
-	       "(c_r %.3g), max |v1'| %.3g m/s\n", kseen, K, kb, ke, kt, kseen0, Krig, r.slipmax, cr, r.vdmax);
-	tlib_close(kseen, K, 3e-3, 0, "contact-stiffness: quasi-static stick stiffness = k_b + k_e + (1/k_t + r^2/k_phi)^-1");
-	tlib_check(r.slipmax < cr && r.vdmax > 10 * cr,
-		   "contact-stiffness: true stick, slip at the slider within c_r while the shroud moves faster than 10 c_r",
-		   "slip %.3g, c_r %.3g, shroud %.3g", r.slipmax, cr, r.vdmax);
-	tlib_check(kseen0 > 10 * K, "stick: the base model's rigid contact is far stiffer (so the check can fail)",
-		   "base %.6g, with k_t %.6g", kseen0, K);
-	bl_system_free(s);
-	bl_system_free(s0);
+	double K = kb + ke + 1.0 / (1.0 / kt + rA * rA / kphi);
+	double k1 = stick_k(m, 0.5, kt, &r, "stick: 0.5 Hz runs");
+	double k2 = stick_k(m, 0.05, kt, &r, "stick: 0.05 Hz runs");
+	double b1 = stick_k(m, 0.5, 0, &r, "stick: base at 0.5 Hz runs");
+	double b2 = stick_k(m, 0.05, 0, &r, "stick: base at 0.05 Hz runs");
+	printf("# stick: stiffness seen by shroud 1 at the force peak: k_t %.3g: %.6g N/m at 0.5 Hz, %.6g at 0.05 Hz; "
+	       "hand value %.6g (k_b %.6g, k_e %.6g, k_t in series with r^2/k_phi = %.6g); base (31): %.6g, %.6g "
+	       "(k_b + k_e = %.6g)\n", kt, k1, k2, K, kb, ke, rA * rA / kphi, b1, b2, kb + ke);
+	tlib_close(k1, K, 3e-3, 0, "contact-stiffness: quasi-static stick stiffness = k_b + k_e + (1/k_t + r^2/k_phi)^-1");
+	tlib_close(k2, K, 3e-3, 0, "contact-stiffness: the contact holds its force at 10 times slower loading (true stick)");
+	tlib_check(b2 < b1 && fabs(b2 - (kb + ke)) < 0.3 * (K - kb - ke),
+		   "stick: the base law (31) creeps, towards k_b + k_e as the loading slows (so the check can fail)",
+		   "base %.6g at 0.5 Hz, %.6g at 0.05 Hz", b1, b2);
 	bl_model_free(m);
 }
 
@@ -625,9 +595,8 @@ static void test_commands(void)
 		return (void)tlib_check(0, "commands: register", "failed");
 	sh_session *s = sh_bl_session(in);
 	int rc = ev(in, "reference; extension contact-stiffness kt=2e5");
-	CHECK(rc == LFI_OK && !strcmp(lfi_result(in), "kt 200000.0 fp 20000.0 element 0") && s->model->fric[0].kt == 2e5 &&
-	      fabs(s->model->fric[0].mp - bl_extension_slider_mass(2e5, 2e4)) < 1e-18,
-	      "extension contact-stiffness kt=2e5: in the model, m_p from f_p, values returned");
+	CHECK(rc == LFI_OK && !strcmp(lfi_result(in), "kt 200000.0 element 0") && s->model->fric[0].kt == 2e5,
+	      "extension contact-stiffness kt=2e5: in the model, values returned");
 	rc = ev(in, "extension contact-stiffness element=1");
 	CHECK(rc == LFI_OK && s->model->fric[0].kt == 2e5, "extension: keys not given keep the model's values");
 	rc = ev(in, "extension detuning-mass dm=0.01 blade=2; extension quadratic-damping cq=0.5");
@@ -659,6 +628,5 @@ int main(void)
 	test_cs_energy();
 	test_cs_stick();
 	test_cs_converge();
-	test_cs_mp();
 	return tlib_done();
 }
