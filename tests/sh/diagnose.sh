@@ -6,9 +6,9 @@
 # 0.25 s at 5 kHz, with one extension switched on (or none, or an effect
 # outside the catalogue), and record adds Gaussian noise of 2 um (seed 7).
 # The diagnose run sees only the record file and the base model; every case
-# tries the same candidates (detuning-mass, quadratic-damping,
-# sensor-offset; contact-stiffness and friction-parameters are left out
-# for time), fits on [0, 0.15] s and judges on (0.15, 0.25] s, with the
+# tries the same candidates (contact-stiffness, detuning-mass,
+# quadratic-damping, sensor-offset; friction-parameters is left out for
+# time), fits on [0, 0.15] s and judges on (0.15, 0.25] s, with the
 # Craig-Bampton reduction (4 modes per blade) and rtol 1e-4.
 #   detuning-mass dm = 3 g on blade 1        named, dm within 3 sigma
 #   quadratic-damping cq = 5 kg/m            named, cq within 3 sigma
@@ -24,6 +24,9 @@
 #     blade (the reduction's error at 4 biases e)  named, e within 3 sigma
 #   friction-parameters: the true d is 6 s/m, not 2 (fd fitted as base)
 #                                            named, d within 3 sigma
+#   contact-stiffness k_t = 1e5 N/m (the record made with the full model),
+#     candidates contact-stiffness, detuning-mass, quadratic-damping and
+#     friction-parameters                    named, k_t within 3 sigma
 #   a forced rotating run (263.3 rpm, 15 N at f1, no switch-off) with
 #     quadratic-damping cq = 5 kg/m, fit [0, 0.2] s, held out (0.2, 0.3] s
 #                                            named, cq within 3 sigma
@@ -44,7 +47,7 @@ case_run() {
 	cat >"$tmp/$1.bsh" <<BSH
 $rig
 record rig file=$tmp/$1.dat noise=$noise seed=7
-diagnose fit=0:0.15 reduce=4 rtol=1e-4 quiet=yes candidates={detuning-mass quadratic-damping sensor-offset}
+diagnose fit=0:0.15 reduce=4 rtol=1e-4 quiet=yes candidates={contact-stiffness detuning-mass quadratic-damping sensor-offset}
 $3
 BSH
 	"$bin" "$tmp/$1.truth.bsh" >/dev/null 2>"$tmp/$1.err" && "$bin" "$tmp/$1.bsh" >"$tmp/$1.out" 2>>"$tmp/$1.err"
@@ -72,6 +75,11 @@ $exc20
 run name=b duration=0.25 dt=2e-4 record={vs2} out=so20.dat quiet=yes" "record rig15 file=so15.dat noise=5e-7 seed=7
 record rig20 file=so20.dat noise=5e-7 seed=8
 diagnose record=rig15 holdout_record=rig20 holdout_setup={$exc20} reduce=8 rtol=1e-4 quiet=yes candidates={detuning-mass quadratic-damping sensor-offset}" &
+	case_own cs "$rig
+extension contact-stiffness kt=1e5
+run name=truth duration=0.25 dt=2e-4 record={v2} out=cs.dat quiet=yes" "record rig file=cs.dat noise=$noise seed=7
+diagnose fit=0:0.15 reduce=4 rtol=1e-4 quiet=yes candidates={contact-stiffness detuning-mass quadratic-damping friction-parameters}" &
+	wait
 	case_own fp "$rig
 friction d=6
 run name=truth duration=0.25 dt=2e-4 record={v2} out=fp.dat quiet=yes" "record rig file=fp.dat noise=$noise seed=7
@@ -116,7 +124,7 @@ if ok dm; then
 	check diagnose-dm-named "\"$(fig "$o" cause)\" == \"detuning-mass\""
 	check diagnose-dm-confident "\"$(fig "$o" confidence)\" == \"high\""
 	check diagnose-dm-within-3se "($dm - 0.003)^2 <= 9 * $se^2 && $se > 0 && $se < 0.0003"
-	check diagnose-dm-table "$(grep -c '^[0-9]' "$o") == 4"
+	check diagnose-dm-table "$(grep -c '^[0-9]' "$o") == 5"
 	check diagnose-dm-header "\"$(head -n 1 "$o" | cut -d' ' -f1-4)\" == \"# rank candidate k\""
 	check extend-dm-heldout "$(fig "$o" heldout_after_m) < 1.3 * $noise && $(fig "$o" heldout_before_m) > 5 * $(fig "$o" heldout_after_m)"
 	grep -q '^extended: detuning-mass' "$o" && grep -q '^source: diagnose' "$o" && pass extend-dm-from-diagnose ||
@@ -155,6 +163,7 @@ if ok so; then
 	check diagnose-so-second-record "\"$(fig "$tmp/so.out" holdout_record)\" == \"rig20\""
 fi
 ok fp && named fp friction-parameters d 6
+ok cs && named cs contact-stiffness kt 1e5
 if ok rot; then
 	named rot quadratic-damping cq 5
 	grep -q '^residual_v2: .*amplitude at the end' "$tmp/rot.out" && pass diagnose-rot-words ||
