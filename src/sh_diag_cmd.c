@@ -343,7 +343,7 @@ static int can_sens(const sh_dg *c)
 			return 0;
 	for (int k = 0; k < c->m->nfric; k++)
 		if (strcmp(c->m->fric[k].law.name, "paper") != 0 || c->m->fric[k].kt > 0)
-			return 0;    /* Jenkins contacts: sensitivities not verified there */
+			return 0;    /* elastic contacts: sensitivities not verified there */
 	return c->m->nfric > 0;
 }
 
@@ -793,11 +793,9 @@ static const lfi_cmddef diag_cmds[] = {
 	  "(positive ones by a transform that is ln p near 0). friction-parameters fits the law (31) "
 	  "parameters not among params= (it is skipped if there are none). A parameter that does not "
 	  "change the compared signals (sensor-offset when the record maps v rather than vsB) makes the "
-	  "candidate not-observable. contact-stiffness is slow (its slider mode at f_p) and not yet "
-	  "reliable: when a contact sticks depends abruptly on k_t and f_d, so its residual is rough and "
-	  "Levenberg-Marquardt stalls; a k_t hidden in a record comes out as a partial explanation at the "
-	  "wrong k_t, so a cause of contact-stiffness needs checking. The Jacobian of the base parameters comes from CVODES forward "
-	  "sensitivities where they apply (law (31) parameters, state signals, no quadratic drag), the "
+	  "candidate not-observable. The Jacobian of the base parameters comes from CVODES forward "
+	  "sensitivities where they apply (law (31) parameters, state signals, no quadratic drag, no "
+	  "elastic contacts), the "
 	  "rest from forward differences of whole runs (step= relative; for a parameter that may be 0 "
 	  "relative to its default). reduce=K runs the Craig-Bampton reduction with K modes per blade "
 	  "(faster; its own model error counts as misfit), rtol=, atol=, method= as for calibrate. "
