@@ -141,6 +141,13 @@ void bl_ode_free(bl_ode *ode);
 int bl_ode_rhs(bl_ode *ode, double t, const double *y, double *ydot);
 /* Jv = J(t, y) v with the analytic Jacobian (friction included). */
 int bl_ode_jac_times(bl_ode *ode, double t, const double *y, const double *v, double *Jv);
+/* Jv = J(t, y) v + [0; M^{-1} g] for a force g[n] (NULL: none), with one
+ * solve with M (the sensitivity right-hand side J s + df/dp). */
+int bl_ode_jac_times_force(bl_ode *ode, double t, const double *y, const double *v, const double *g,
+			   double *Jv);
+/* Adds the generalized contact forces at y into r[n]: -w_a F_t on each
+ * contact's slip dofs, f_z on an elastic contact's bristle dof. */
+void bl_ode_contact_forces(const bl_ode *ode, const double *y, double *r);
 /* Newton system: set up (I - gamma J(y)), then solve (I - gamma J) x = b. */
 int bl_ode_newton_setup(bl_ode *ode, double gamma, const double *y, bl_err *e);
 int bl_ode_newton_solve(bl_ode *ode, const double *b, double *x);

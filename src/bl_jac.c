@@ -207,15 +207,19 @@ int bl_ode_newton_setup(bl_ode *ode, double gamma, const double *y, bl_err *e)
 	return bli_newton_factor(ode, gamma, e);
 }
 
-/* Jv = [v2; -M^{-1}(K v1 + C' v2)] */
-int bl_ode_jac_times(bl_ode *ode, double t, const double *y, const double *v, double *Jv)
+/* Jv = [v2; M^{-1}(g - K v1 - C' v2)] */
+int bl_ode_jac_times_force(bl_ode *ode, double t, const double *y, const double *v, const double *g,
+			   double *Jv)
 {
 	(void)t;
 	int64_t n = ode->n;
 	const bl_system *s = ode->s;
 	double *r = ode->r;
 	bli_jac_eval(ode, y);
-	memset(r, 0, (size_t)n * sizeof(double));
+	if (g)
+		memcpy(r, g, (size_t)n * sizeof(double));
+	else
+		memset(r, 0, (size_t)n * sizeof(double));
 	bli_spmv(s->K, -1.0, v, r);
 	bli_spmv(s->B, -1.0, v + n, r);
 	bli_spmv(s->G, -1.0, v + n, r);
@@ -231,4 +235,9 @@ int bl_ode_jac_times(bl_ode *ode, double t, const double *y, const double *v, do
 	memmove(Jv, v + n, (size_t)n * sizeof(double));
 	memcpy(Jv + n, r, (size_t)n * sizeof(double));
 	return 0;
+}
+
+int bl_ode_jac_times(bl_ode *ode, double t, const double *y, const double *v, double *Jv)
+{
+	return bl_ode_jac_times_force(ode, t, y, v, NULL, Jv);
 }

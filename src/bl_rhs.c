@@ -238,6 +238,19 @@ static int check_finite(bl_ode *ode, double t, const double *y)
 	return 0;
 }
 
+void bl_ode_contact_forces(const bl_ode *ode, const double *y, double *r)
+{
+	const double *u = y + ode->n;
+	for (int k = 0; k < ode->nc; k++) {
+		const bli_contact *c = &ode->c[k];
+		double fz, F = bli_contact_force(c, u, &fz);
+		for (int l = 0; l < c->nd; l++)
+			r[c->dof[l]] -= c->w[l] * F;
+		if (c->kt > 0)
+			r[c->dof[c->nd - 1]] += fz;
+	}
+}
+
 int bl_ode_rhs(bl_ode *ode, double t, const double *y, double *ydot)
 {
 	const bl_system *s = ode->s;
@@ -249,14 +262,7 @@ int bl_ode_rhs(bl_ode *ode, double t, const double *y, double *ydot)
 		return -1;      /* the state itself is lost: unrecoverable */
 	memset(r, 0, (size_t)n * sizeof(double));
 	bli_force_add(ode, t, r);
-	for (int k = 0; k < ode->nc; k++) {
-		const bli_contact *c = &ode->c[k];
-		double fz, F = bli_contact_force(c, u, &fz);
-		for (int l = 0; l < c->nd; l++)
-			r[c->dof[l]] -= c->w[l] * F;
-		if (c->kt > 0)
-			r[c->dof[c->nd - 1]] += fz;
-	}
+	bl_ode_contact_forces(ode, y, r);
 	bli_spmv(s->B, -1.0, u, r);
 	bli_spmv(s->G, -1.0, u, r);
 	bli_spmv(s->K, -1.0, q, r);

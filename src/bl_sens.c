@@ -20,7 +20,8 @@ typedef struct sens_run {
 	int64_t n;
 	int np;
 	const int *par;
-	double *fp, *fm;        /* rhs at p (1 + h), p (1 - h) */
+	double *fp, *fm, *f0;   /* contact forces at p (1 + h), p (1 - h), p (n each) */
+	double *g;              /* dF/dp (n) */
 	double gamma;
 	int setup_failed;
 	char msg[600];
@@ -46,32 +47,40 @@ static int rhs(sunrealtype t, N_Vector y, N_Vector ydot, void *ud)
 	return bl_ode_rhs(r->ode, t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
 }
 
-/* s' = J s + df/dp_k, df/dp_k by a central difference of the law's
- * parameter, one-sided where p + h or p - h leaves the law's range (f_d at
- * f_s, say); ydot is f at p. */
+/* s' = J s + df/dp_k. f depends on the law only through the contact
+ * forces, so df/dp_k = [0; M^{-1} dF/dp_k] with dF/dp_k (F the generalized
+ * contact forces, bl_ode_contact_forces) a central difference of the
+ * law's parameter, one-sided where p + h or p - h leaves the law's range
+ * (f_d at f_s, say); one solve with M for J s and it together. */
 static int sens_rhs(int Ns, sunrealtype t, N_Vector y, N_Vector ydot, int iS, N_Vector yS, N_Vector ySdot,
 		    void *ud, N_Vector tmp1, N_Vector tmp2)
 {
 	sens_run *r = ud;
-	(void)Ns, (void)tmp1, (void)tmp2;
-	double *yv = N_VGetArrayPointer(y), *sd = N_VGetArrayPointer(ySdot), *f0 = N_VGetArrayPointer(ydot);
-	if (bl_ode_jac_times(r->ode, t, yv, N_VGetArrayPointer(yS), sd))
-		return 1;
+	(void)Ns, (void)tmp1, (void)tmp2, (void)ydot;
+	double *yv = N_VGetArrayPointer(y), *sd = N_VGetArrayPointer(ySdot);
+	int64_t n = r->n;
 	int k = r->par[iS];
 	double p = r->sys->laws[0].p[k], h = 1e-6 * fabs(p);
 	if (h == 0)
 		h = 1e-12;
-	int up = law_set(r->sys, k, p + h) == 0 && bl_ode_rhs(r->ode, t, yv, r->fp) == 0;
-	int dn = law_set(r->sys, k, p - h) == 0 && bl_ode_rhs(r->ode, t, yv, r->fm) == 0;
+	memset(r->fp, 0, (size_t)(3 * n) * sizeof *r->fp);   /* fp, fm, f0 */
+	int up = law_set(r->sys, k, p + h) == 0;
+	if (up)
+		bl_ode_contact_forces(r->ode, yv, r->fp);
+	int dn = law_set(r->sys, k, p - h) == 0;
+	if (dn)
+		bl_ode_contact_forces(r->ode, yv, r->fm);
 	if (law_set(r->sys, k, p))
 		return -1;
 	if (!up && !dn)
 		return 1;
-	const double *a = up ? r->fp : f0, *b = dn ? r->fm : f0;
+	if (!up || !dn)
+		bl_ode_contact_forces(r->ode, yv, r->f0);
+	const double *a = up ? r->fp : r->f0, *b = dn ? r->fm : r->f0;
 	double w = (up && dn ? 2 : 1) * h;
-	for (int64_t i = 0; i < 2 * r->n; i++)
-		sd[i] += (a[i] - b[i]) / w;
-	return 0;
+	for (int64_t i = 0; i < n; i++)
+		r->g[i] = (a[i] - b[i]) / w;
+	return bl_ode_jac_times_force(r->ode, t, yv, N_VGetArrayPointer(yS), r->g, sd) ? 1 : 0;
 }
 
 /* CVODES' messages go into the report of the failure, not to stderr. */
@@ -272,16 +281,17 @@ int bl_sens_integrate(bl_system *sys, const bl_run_opts *o, int np, const int *p
 			return bl_fail(e, "sensitivity parameter %d: not a parameter of law (31)", par[k]);
 	struct timespec t0, t1;
 	clock_gettime(CLOCK_MONOTONIC, &t0);
-	sens_run r = { sys, NULL, 0, np, par, NULL, NULL, 0, 0, "" };
+	sens_run r = { sys, NULL, 0, np, par, NULL, NULL, NULL, NULL, 0, 0, "" };
 	cv c;
 	memset(&c, 0, sizeof c);
 	int rc = -1;
 	if (!(r.ode = bl_ode_new(sys, e)))
 		return -1;
 	r.n = sys->n;
-	r.fp = malloc((size_t)(2 * r.n) * sizeof *r.fp);
-	r.fm = malloc((size_t)(2 * r.n) * sizeof *r.fm);
-	if (!r.fp || !r.fm)
+	r.fp = malloc((size_t)(4 * r.n) * sizeof *r.fp);
+	if (r.fp)
+		r.fm = r.fp + r.n, r.f0 = r.fm + r.n, r.g = r.f0 + r.n;
+	if (!r.fp)
 		bl_fail(e, "out of memory");
 	else if (cv_setup(&c, &r, o, e) == 0 && cv_march(&c, &r, o, out, ctx, e) == 0)
 		rc = 0;
@@ -297,7 +307,7 @@ int bl_sens_integrate(bl_system *sys, const bl_run_opts *o, int np, const int *p
 		res->status = rc ? BL_RUN_FAILED : BL_RUN_DONE;
 	}
 	cv_free(&c, np);
-	free(r.fp), free(r.fm);
+	free(r.fp);
 	bl_ode_free(r.ode);
 	return rc;
 }

@@ -1,6 +1,8 @@
 /* test_bl_fit_sens.c: CVODES forward sensitivities to the friction law's
  * parameters (bl_sens) against central differences of two whole runs
- * (bl_integrate) on the identification rig of MODEL.md 7, shortened. */
+ * (bl_integrate) on the identification rig of MODEL.md 7, shortened, with
+ * rigid contacts and with elastic ones (contact stiffness k_t = 1e5 N/m,
+ * where c_r does nothing: both are 0 there). */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -33,11 +35,12 @@ static int take_run(void *ctx, double t, const double *q, const double *qd, cons
 	return 0;
 }
 
-static bl_model *rig(void)
+static bl_model *rig(double kt)
 {
 	bl_err e;
 	bl_model *m = bl_model_reference(2, 0, 5, &e);
 	m->fric[0].Fp = 10;
+	m->fric[0].kt = kt;
 	m->exc.kind = BL_EXC_HARMONIC;
 	m->exc.F0 = 15;
 	m->exc.freq = 131.65;
@@ -77,12 +80,10 @@ static void run_v(bl_model *m, int k, double p, double *v)
 	bl_law_paper(&m->fric[0].law, q[0], q[1], q[2], q[3], &e);   /* restore */
 }
 
-int main(void)
+static void check_sens(double kt)
 {
-	for (int i = 0; i < NT; i++)
-		T[i] = i * 1e-4;
 	bl_err e = { "" };
-	bl_model *m = rig();
+	bl_model *m = rig(kt);
 	bl_system *s = bl_assemble(m, &e);
 	DOF = s->blades[1].shroud_v;
 	bl_run_opts o = tight_opts();
@@ -90,15 +91,18 @@ int main(void)
 	col *c = calloc(1, sizeof *c);
 	bl_run_result res;
 	int rc = bl_sens_integrate(s, &o, 4, par, take, c, &res, &e);
-	if (!tlib_check(rc == 0, "sens-run", "%s", e.msg))
-		return tlib_done();
-	fprintf(stderr, "sensitivities: %ld steps, %.3g s\n", res.stats.steps, res.wall_s);
+	char nm[64];
+	snprintf(nm, sizeof nm, "sens-run (k_t %g)", kt);
+	if (!tlib_check(rc == 0, nm, "%s", e.msg))
+		return;
+	fprintf(stderr, "sensitivities (k_t %g): %ld steps, %.3g s\n", kt, res.stats.steps, res.wall_s);
 	double base[NT];
 	run_v(m, 0, m->fric[0].law.p[0], base);
 	double worst = 0, big = 0;
 	for (int i = 0; i < NT; i++)
 		worst = fmax(worst, fabs(base[i] - c->v[i])), big = fmax(big, fabs(base[i]));
-	tlib_check(worst < 1e-4 * big, "sens-state-matches-run", "state differs by %g of %g", worst, big);
+	snprintf(nm, sizeof nm, "sens-state-matches-run (k_t %g)", kt);
+	tlib_check(worst < 1e-4 * big, nm, "state differs by %g of %g", worst, big);
 	static const char *const names[4] = { "sens-fs", "sens-fd", "sens-d", "sens-cr" };
 	for (int k = 0; k < 4; k++) {
 		double p = m->fric[0].law.p[k], h = 1e-3 * p, vp[NT], vm[NT];
@@ -110,11 +114,21 @@ int main(void)
 			err = fmax(err, fabs(fd - c->s[k][i]));
 			mag = fmax(mag, fabs(fd));
 		}
-		fprintf(stderr, "%s: max |FD| %g, max |FD - CVODES| %g\n", names[k], mag, err);
-		tlib_check(err < 0.02 * mag + 1e-12, names[k], "CVODES differs from FD by %g of %g", err, mag);
+		fprintf(stderr, "%s (k_t %g): max |FD| %g, max |FD - CVODES| %g\n", names[k], kt, mag, err);
+		snprintf(nm, sizeof nm, "%s (k_t %g)%s", names[k], kt, kt > 0 && k == 3 ? ": 0, as it should" : "");
+		tlib_check(err < 0.02 * mag + 1e-12 && (kt == 0 || k != 3 ? mag > 1e-7 : mag == 0), nm,
+			   "CVODES differs from FD by %g of %g", err, mag);
 	}
 	free(c);
 	bl_system_free(s);
 	bl_model_free(m);
+}
+
+int main(void)
+{
+	for (int i = 0; i < NT; i++)
+		T[i] = i * 1e-4;
+	check_sens(0);
+	check_sens(1e5);
 	return tlib_done();
 }
