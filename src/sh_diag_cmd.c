@@ -342,8 +342,11 @@ static int can_sens(const sh_dg *c)
 		if (!sh_meas_state_signal(&c->sig[j]))
 			return 0;
 	for (int k = 0; k < c->m->nfric; k++)
-		if (strcmp(c->m->fric[k].law.name, "paper") != 0)
-			return 0;
+		if (strcmp(c->m->fric[k].law.name, "paper") != 0 || c->m->fric[k].kt > 0)
+			return 0;    /* elastic contacts: correct (test_bl_fit_sens) but
+					slower than differences there (BDF 2 with error
+					control on s: the demo's contact-stiffness fit
+					took 54 s with them, 15 s without) */
 	return c->m->nfric > 0;
 }
 
@@ -794,7 +797,8 @@ static const lfi_cmddef diag_cmds[] = {
 	  "parameters not among params= (it is skipped if there are none). A parameter that does not "
 	  "change the compared signals (sensor-offset when the record maps v rather than vsB) makes the "
 	  "candidate not-observable. The Jacobian of the base parameters comes from CVODES forward "
-	  "sensitivities where they apply (law (31) parameters, state signals, no quadratic drag), the "
+	  "sensitivities where they apply (law (31) parameters, state signals, no quadratic drag, no "
+	  "elastic contacts, where differences are faster), the "
 	  "rest from forward differences of whole runs (step= relative; for a parameter that may be 0 "
 	  "relative to its default). reduce=K runs the Craig-Bampton reduction with K modes per blade "
 	  "(faster; its own model error counts as misfit), rtol=, atol=, method= as for calibrate. "
