@@ -6,6 +6,7 @@
  * diagnose are kept for extend, which adds one to the session's model. */
 #include "sh_diag.h"
 #include "bl_diag.h"
+#include "sh_jobs.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -60,6 +61,7 @@ static const lfi_keyspec dg_keys[] = {
 	{ "step", LFI_KEY_DOUBLE, 0, NULL, "relative finite-difference step (default 0.01)" },
 	{ "max_runs", LFI_KEY_INT, 0, NULL, "most residual evaluations per fit (default 30)" },
 	{ "quiet", LFI_KEY_BOOL, 0, NULL, "no progress on standard error" },
+	{ "jobs", LFI_KEY_INT, 0, NULL, "candidate fits at once (default $BLADESH_JOBS or the processors)" },
 	{ NULL, 0, 0, NULL, NULL }
 };
 
@@ -75,6 +77,7 @@ typedef struct dg_ctx {
 	sh_meas *meas;              /* the records */
 	sh_dg proto;                /* shared: record, windows, signals, buffers, options */
 	long max_runs;
+	int jobs;                   /* worker processes for the candidates */
 	sh_diag_state *st;
 } dg_ctx;
 
@@ -277,8 +280,9 @@ static lfi_status dg_candidates(dg_ctx *d)
 static lfi_status dg_setup(dg_ctx *d)
 {
 	sh_dg *c = &d->proto;
-	long long red, mr;
+	long long red, mr, jobs;
 	if (sh_meas_solver_keys(d->in, d->k, &c->o) || lfi_keys_int(d->in, d->k, "reduce", -1, &red) ||
+	    lfi_keys_int(d->in, d->k, "jobs", sh_jobs_default(), &jobs) ||
 	    lfi_keys_double(d->in, d->k, "step", 0.01, &c->step) || lfi_keys_int(d->in, d->k, "max_runs", 30, &mr) ||
 	    lfi_keys_bool(d->in, d->k, "quiet", 0, &c->quiet))
 		return LFI_ERROR;
@@ -294,7 +298,11 @@ static lfi_status dg_setup(dg_ctx *d)
 		lfi_keys_error(d->in, d->k, "max_runs", "got %lld; must be 2 ... 100000", mr);
 		return LFI_ERROR;
 	}
-	c->reduce = (int)red, d->max_runs = mr;
+	if (jobs < 1 || jobs > 64) {
+		lfi_keys_error(d->in, d->k, "jobs", "got %lld; must be 1 ... 64", jobs);
+		return LFI_ERROR;
+	}
+	c->reduce = (int)red, d->max_runs = mr, d->jobs = (int)jobs;
 	c->in = d->in, c->r = d->r, c->nsig = d->r->nmap;
 	if (c->nsig < 1 || c->nsig > 64) {
 		lfi_error(d->in, "record %s: %d mapped signals; diagnose compares 1 ... 64", d->r->name, c->nsig);
@@ -482,6 +490,118 @@ static int core_names(dg_ctx *d, const bl_extension *x, char **names)
 	return n;
 }
 
+/* One candidate fit as a task of sh_jobs_run: its names, starts, result. */
+typedef struct dg_task {
+	char *names[32];
+	int nb;
+	double base[32];
+	int cost;                   /* fitted parameters, to start the big ones first */
+} dg_task;
+
+typedef struct dg_blob {
+	dg_cand cand;
+	bl_err e;
+} dg_blob;
+
+typedef struct dg_jobs {
+	dg_ctx *d;
+	dg_task *t;
+	dg_cand *c;                 /* the candidates, prefilled (name, x) */
+} dg_jobs;
+
+static int dg_job(void *ctx, int i, void *out)
+{
+	dg_jobs *j = ctx;
+	dg_blob *b = out;
+	b->cand = j->c[i];
+	b->e.msg[0] = 0;
+	return dg_fit_one(j->d, &b->cand, j->t[i].names, j->t[i].nb, j->t[i].base, NULL, &b->e);
+}
+
+static int dg_stop(void *in)
+{
+	return lfi_interrupted(in);
+}
+
+/* Prepares the fit of candidate i as task *t into q; 0 if it has nothing
+ * to fit (the core entry with all its parameters in the base fit). */
+static int dg_task_of(dg_ctx *d, int i, const double *base, dg_cand *q, dg_task *t)
+{
+	memset(q, 0, sizeof *q);
+	snprintf(q->name, sizeof q->name, "%s", d->cx[i]->name);
+	memcpy(t->base, base, sizeof t->base);
+	t->nb = d->nb;
+	if (d->cx[i]->core) {
+		if ((t->nb = core_names(d, d->cx[i], t->names)) == d->nb)
+			return 0;
+		for (int j = d->nb; j < t->nb; j++)
+			sh_meas_param_get(d->in, d->s->model, t->names[j], &t->base[j], -1);
+		q->x = NULL;
+		t->cost = t->nb;
+		return 1;
+	}
+	for (int j = 0; j < t->nb; j++)
+		t->names[j] = d->bname[j];
+	q->x = d->cx[i];
+	t->cost = t->nb;
+	for (int k = 0; k < q->x->np; k++)
+		t->cost += q->x->param[k].fit;
+	return 1;
+}
+
+/* The candidates of d as tasks, fitted d->jobs at a time, into d->st. */
+static lfi_status dg_fit_candidates(dg_ctx *d, const double *base)
+{
+	dg_task t[DG_MAXC];
+	dg_blob *b = calloc(DG_MAXC, sizeof *b);
+	int rcs[DG_MAXC], order[DG_MAXC], n = 0;
+	dg_cand *c = d->st->c + 1;
+	if (!b) {
+		lfi_error(d->in, "diagnose: out of memory");
+		return LFI_ERROR;
+	}
+	for (int i = 0; i < d->ncx; i++)
+		if (dg_task_of(d, i, base, &c[n], &t[n])) {
+			rcs[n] = -1;
+			snprintf(b[n].e.msg, sizeof b[n].e.msg, "not fitted");
+			order[n] = n;
+			n++;
+		}
+	for (int i = 1; i < n; i++)   /* the most parameters first (stable) */
+		for (int k = i; k > 0 && t[order[k]].cost > t[order[k - 1]].cost; k--) {
+			int x = order[k];
+			order[k] = order[k - 1], order[k - 1] = x;
+		}
+	dg_jobs j = { d, t, c };
+	_Static_assert(sizeof(dg_blob) <= SH_JOBS_MAX, "a candidate's result must fit a pipe");
+	if (sh_jobs_run(n, order, d->jobs, sizeof *b, dg_job, &j, b, rcs, dg_stop, d->in)) {
+		free(b);
+		lfi_error(d->in, "diagnose: out of memory");
+		return LFI_ERROR;
+	}
+	d->st->nc = 1 + n;
+	for (int i = 0; i < n; i++) {
+		if (rcs[i] > -2 && b[i].cand.name[0])
+			c[i] = b[i].cand;   /* fitted, or failed with its status */
+		else if (rcs[i] > -2)
+			snprintf(c[i].status, sizeof c[i].status, "not fitted");
+		if (rcs[i] <= -2) {
+			snprintf(c[i].status, sizeof c[i].status, "failed");
+			snprintf(b[i].e.msg, sizeof b[i].e.msg, "its worker process died (%s)",
+				 rcs[i] < -2 ? strsignal(-2 - rcs[i]) : "no report");
+		}
+		if (rcs[i] != 0 && !d->proto.quiet && !lfi_interrupted(d->in))
+			fprintf(stderr, "diagnose: %s: %s\n", c[i].name, b[i].e.msg);
+	}
+	free(b);
+	if (lfi_interrupted(d->in)) {
+		d->st->nc = 0;
+		lfi_error(d->in, "diagnose: interrupted");
+		return LFI_ERROR;
+	}
+	return LFI_OK;
+}
+
 /* Fits the base and every candidate into d->st. */
 static lfi_status dg_fit_all(dg_ctx *d, double *noise, char *words, size_t wlen)
 {
@@ -502,35 +622,7 @@ static lfi_status dg_fit_all(dg_ctx *d, double *noise, char *words, size_t wlen)
 	for (int j = 0; j < d->nb; j++)
 		base[j] = c[0].val[j];
 	d->st->nc = 1;
-	for (int i = 0; i < d->ncx; i++) {
-		dg_cand *q = &c[d->st->nc];
-		memset(q, 0, sizeof *q);
-		snprintf(q->name, sizeof q->name, "%s", d->cx[i]->name);
-		char *names[32];
-		int nb = d->nb;
-		if (d->cx[i]->core) {
-			if ((nb = core_names(d, d->cx[i], names)) == d->nb)
-				continue;   /* all its parameters are in the base fit */
-			for (int j = d->nb; j < nb; j++)
-				sh_meas_param_get(d->in, d->s->model, names[j], &base[j], -1);
-			q->x = NULL;
-		} else {
-			for (int j = 0; j < nb; j++)
-				names[j] = d->bname[j];
-			q->x = d->cx[i];
-		}
-		d->st->nc++;
-		if (dg_fit_one(d, q, names, nb, base, NULL, &e)) {
-			if (lfi_interrupted(d->in)) {
-				d->st->nc = 0;
-				lfi_error(d->in, "diagnose: interrupted");
-				return LFI_ERROR;
-			}
-			if (!d->proto.quiet)
-				fprintf(stderr, "diagnose: %s: %s\n", q->name, e.msg);
-		}
-	}
-	return LFI_OK;
+	return dg_fit_candidates(d, base);
 }
 
 static void print_params(lfi_interp *in, const dg_cand *c)
@@ -781,7 +873,7 @@ static const lfi_cmddef diag_cmds[] = {
 	{ "diagnose", sh_cmd_diagnose, NULL, NULL,
 	  "diagnose ?record=NAME? ?fit=FROM:TO | fit_from=S fit_to=S? ?holdout=FROM:TO? ?holdout_record=NAME? "
 	  "?holdout_setup=SCRIPT? ?params=LIST? "
-	  "?candidates=LIST? ?reduce=K? ?rtol=R? ?atol=A? ?method=bdf|bs23? ?step=REL? ?max_runs=N? ?quiet=BOOL?",
+	  "?candidates=LIST? ?reduce=K? ?rtol=R? ?atol=A? ?method=bdf|bs23? ?step=REL? ?max_runs=N? ?quiet=BOOL? ?jobs=N?",
 	  "Finds which physical effect of the extension catalogue (see extensions), if any, explains what "
 	  "the current model misses in a record (default the latest). The model itself is not changed; "
 	  "extend adds the effect found.\n\n"
@@ -828,6 +920,9 @@ static const lfi_cmddef diag_cmds[] = {
 	  "model's miss in words (decay law, decay rate, frequency, amplitude at the end, beating, spectral peaks missing, "
 	  "from the comparison core of compare), the named (best:) or partial (partial:) candidate's "
 	  "values with standard errors and held-out gain, confidence, wall time, and last cause: NAME. "
+	  "The candidates are fitted jobs=N at a time, each in a worker process of its own (default "
+	  "the environment variable BLADESH_JOBS, else the number of processors; jobs=1 fits them one "
+	  "after the other in the shell itself); the results do not depend on it. "
 	  "Progress goes to standard error unless quiet=yes; Ctrl-C stops it (an error, the model "
 	  "unchanged). Returns the cause.\n\n"
 	  "  diagnose fit=0:0.2 holdout=0.2:0.4\n"
@@ -835,7 +930,7 @@ static const lfi_cmddef diag_cmds[] = {
 	  "frequency=131.65 phase_deg=180 off=0.1}\n"
 	  "  diagnose params={fs fd d} candidates={contact-stiffness detuning-mass} reduce=6",
 	  KEYS("record", "fit", "fit_from", "fit_to", "holdout", "holdout_record", "holdout_setup", "params", "candidates", "reduce", "rtol", "atol",
-	       "method", "step", "max_runs", "quiet") },
+	       "method", "step", "max_runs", "quiet", "jobs") },
 	{ "extend", sh_cmd_extend, NULL, NULL,
 	  "extend NAME ?key=value ...? ?base=BOOL?",
 	  "Adds the extension NAME of the catalogue to the current model for good (as 'extension NAME' "

@@ -8,6 +8,8 @@
  *     loops, runs and fits poll that flag;
  *   - the process works in a temporary directory, emptied after every input
  *     and removed at exit;
+ *   - diagnose fits its candidates in this process, not in workers that
+ *     the CPU budget would not reach (BLADESH_JOBS=1);
  *   - dense eigenproblems, which nothing can interrupt, are limited to
  *     FUZZ_DENSE_MAX dofs (default 240; bl_dense_max);
  *   - PATH is emptied, so plot writes gnuplot scripts instead of starting
@@ -142,6 +144,9 @@ int LLVMFuzzerInitialize(int *argc, char ***argv)
 	if (budget)
 		fuzz_budget_ms = atol(budget);
 	bl_dense_max = dense ? atoll(dense) : 240;
+	/* diagnose's worker processes would escape the CPU budget (a timer is
+	   not inherited by fork): candidates are fitted here, in turn */
+	setenv("BLADESH_JOBS", "1", 1);
 	if (data)
 		fuzz_load_dirs(data);   /* before leaving the current directory */
 	snprintf(fuzz_dir, sizeof fuzz_dir, "%s/bladesh-fuzz.XXXXXX", tmp && *tmp ? tmp : "/tmp");

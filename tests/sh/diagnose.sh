@@ -170,6 +170,19 @@ if ok rot; then
 		fail diagnose-rot-words "$(grep '^residual_v2' "$tmp/rot.out")"
 fi
 
+# Worker processes: the same table with the candidates fitted in turn
+# (jobs=1) and two at a time (jobs=2), and a worker's progress reaches stderr.
+for j in 1 2; do
+	printf '%s\nrecord rig file=%s noise=%s seed=7\ndiagnose fit=0:0.15 reduce=4 rtol=1e-4 max_runs=6 jobs=%s candidates={detuning-mass quadratic-damping sensor-offset}\n' \
+		"$rig" "$tmp/dm.dat" "$noise" $j >"$tmp/jobs$j.bsh"
+	"$bin" "$tmp/jobs$j.bsh" 2>"$tmp/jobs$j.err" | grep -v '^wall_s:' >"$tmp/jobs$j.out"
+done
+if [ -s "$tmp/jobs1.out" ] && cmp -s "$tmp/jobs1.out" "$tmp/jobs2.out" && grep -q '^cause: ' "$tmp/jobs2.out"; then
+	pass diagnose-jobs-same-result; else
+	fail diagnose-jobs-same-result "$(diff "$tmp/jobs1.out" "$tmp/jobs2.out" | head -n 4 | tr '\n' '|')"; fi
+grep -q '^diagnose: quadratic-damping: .* runs' "$tmp/jobs2.err" && pass diagnose-jobs-progress ||
+	fail diagnose-jobs-progress "$(tail -n 3 "$tmp/jobs2.err" | tr '\n' '|')"
+
 # Errors: a bad window, an unknown candidate, extend of the core entry.
 printf '%s\nrecord rig file=%s\ndiagnose fit=0.2:0.1\n' "$rig" "$tmp/none.dat" >"$tmp/bad.bsh"
 "$bin" "$tmp/bad.bsh" >/dev/null 2>"$tmp/bad.err"
