@@ -12,5 +12,13 @@ for b in build/tests/bench_*; do
 	echo "# $b"
 	"$b" || status=1
 done
-t0=$(date +%s.%N); ./bladesh scripts/identify-demo.bsh >/dev/null 2>&1 || status=1; awk -v a="$t0" -v b="$(date +%s.%N)" 'BEGIN { printf "diagnose_wall_s: %.3g\n", b - a }'
+# diagnose on the demo's 1.5 s record at 10 kHz with the whole catalogue
+# (its own wall_s: line: the base fit and the candidates' fits, jobs=
+# default, the processors here); demo_wall_s is the whole script (the
+# truth run, two compares, diagnose, extend).
+t0=$(date +%s.%N)
+out=$(./bladesh scripts/identify-demo.bsh 2>/dev/null) || status=1
+t1=$(date +%s.%N)
+echo "$out" | awk '/^wall_s:/ { printf "diagnose_wall_s: %s\n", $2 } /^cause:|^gain_percent:/ { print "demo_" $0 }'
+awk -v a="$t0" -v b="$t1" 'BEGIN { printf "demo_wall_s: %.3g\n", b - a }'
 exit $status
