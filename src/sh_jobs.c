@@ -132,19 +132,28 @@ int sh_jobs_run(int n, const int *order, int jobs, size_t size, sh_job_fn fn, vo
 		}
 		if (running == 0)
 			continue;
-		int status;
-		pid_t pid = waitpid(-1, &status, WNOHANG);
-		if (pid > 0) {
-			for (int s = 0; s < jobs; s++)
-				if (w[s].pid == pid) {
-					int i = w[s].task;
-					rcs[i] = collect(&w[s], size, (char *)outs + (size_t)i * size, status);
-					running--;
-				}
-			continue;
+		/* each worker by its pid: waitpid(-1) could reap a child that is
+		   not ours (a gnuplot of plot) */
+		int ended = 0;
+		for (int s = 0; s < jobs; s++) {
+			int status;
+			if (!w[s].pid)
+				continue;
+			pid_t pid = waitpid(w[s].pid, &status, WNOHANG);
+			if (pid == 0 || (pid < 0 && errno == EINTR))
+				continue;   /* still running */
+			int i = w[s].task;
+			if (pid == w[s].pid)
+				rcs[i] = collect(&w[s], size, (char *)outs + (size_t)i * size, status);
+			else {              /* lost (reaped elsewhere): no report */
+				close(w[s].fd);
+				w[s].pid = 0;
+				rcs[i] = -2;
+			}
+			running--, ended++;
 		}
-		if (pid < 0 && errno != EINTR)
-			break;
+		if (ended)
+			continue;
 		if (!forwarded && stop && stop(sctx)) {
 			for (int s = 0; s < jobs; s++)
 				if (w[s].pid)
