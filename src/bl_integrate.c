@@ -342,6 +342,13 @@ static void fail_text(drv *d, bl_err *e, double t)
  * values of 1e23 m. */
 #define BL_DIVERGED 1e3
 
+/* A stop the output callback asked for: an interruption if Ctrl-C is what
+ * made it ask (the callback checks for it too), else a stop. */
+static bl_run_status stop_status(const bl_run_opts *o)
+{
+	return o->interrupt && *o->interrupt ? BL_RUN_INTERRUPTED : BL_RUN_STOPPED;
+}
+
 /* Fails the run if the state y (at t) has diverged; 0 if not. */
 static int check_diverged(drv *d, double t, bl_err *e)
 {
@@ -378,8 +385,10 @@ static int run_pieces(drv *d, const double *y0, bl_err *e)
 
 	memcpy(y, y0, (size_t)n2 * sizeof(double));
 	while (out_time(&d->it) <= o->t0 + tiny_at(o->t0))
-		if (deliver(d, o->t0, y0, quad))
+		if (deliver(d, o->t0, y0, quad)) {
+			d->res->status = stop_status(o);
 			return 1;
+		}
 	while (t < o->t1) {
 		double tb = next_edge(s, t);
 		if (tb > o->t1 - tiny_at(o->t1)) tb = o->t1;
@@ -404,7 +413,7 @@ static int run_pieces(drv *d, const double *y0, bl_err *e)
 			if (st < 0) { fail_text(d, e, tr); return -1; }
 			t = (f == BLI_STEP_TSTOP) ? tb : tr;
 			d->res->t_end = t;
-			if (st > 0) { d->res->status = BL_RUN_STOPPED; return 1; }
+			if (st > 0) { d->res->status = stop_status(o); return 1; }
 			if (check_diverged(d, t, e))
 				return -1;
 			bl_stats now;
