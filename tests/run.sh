@@ -6,6 +6,15 @@
 #   golden tests    tests/golden/NAME.bsh         (stdout, stderr, exit status)
 #   shell tests     tests/sh/*.sh                 (man pages, REPL, scripts)
 # Optional argument: a pattern; only tests whose name contains it run.
+# Environment (all optional; unset, the suite runs as described above):
+#   TEST_TIMEOUT=S   seconds each test may take (300)
+#   TEST_JOBS=N      lanes for the shell tests (2)
+#   TEST_SKIP="a b"  shell tests not to run (tests/sh/a.sh, tests/sh/b.sh);
+#                    each is named on stderr as skipped
+#   TEST_OVERLAP=1   start the shell-test lanes but one at once, beside the
+#                    unit, golden and bad-input tests (which run one at a
+#                    time); the remaining lane joins after them (CI: the
+#                    suite in less time on 2 cores, same checks and output)
 
 top=$(pwd)
 pat=${1:-}
@@ -27,6 +36,38 @@ count() {
 }
 
 want() { [ -z "$pat" ] || case $1 in *"$pat"*) return 0 ;; *) return 1 ;; esac; }
+# skipped NAME: true if the shell test NAME is in $TEST_SKIP
+skipped() { case " ${TEST_SKIP:-} " in *" $1 "*) return 0 ;; *) return 1 ;; esac; }
+
+# Shell tests: TEST_JOBS lanes (default 2) each take the next test not yet
+# claimed (mkdir is the lock); the results are counted in name order, after
+# the unit, golden and bad-input tests.
+sh_lane() {
+	for t in tests/sh/*.sh; do
+		[ -f "$t" ] || continue
+		name=${t##*/}
+		name=${name%.sh}
+		want "$name" || continue
+		skipped "$name" && continue
+		mkdir "$log/claim-$name" 2>/dev/null || continue
+		timeout "$tmo" sh "$t" >"$log/sh-$name.out" 2>"$log/sh-$name.err"
+		echo $? >"$log/sh-$name.rc"
+	done
+}
+lanes=${TEST_JOBS:-2}
+# start_lanes N: N lanes in the background
+start_lanes() {
+	i=0
+	while [ $i -lt "$1" ]; do
+		sh_lane &
+		i=$((i + 1))
+	done
+}
+overlap=no
+if [ "${TEST_OVERLAP:-}" = 1 ] && [ "$lanes" -gt 1 ]; then
+	overlap=yes
+	start_lanes $((lanes - 1))
+fi
 
 for t in build/tests/test_*; do
 	[ -x "$t" ] || continue
@@ -89,31 +130,22 @@ run_cases() {
 run_cases tests/golden golden
 [ -d tests/bad-input ] && run_cases tests/bad-input bad
 
-# Shell tests: TEST_JOBS lanes (default 2) each take the next test not yet
-# claimed (mkdir is the lock); the results are counted in name order.
-sh_lane() {
-	for t in tests/sh/*.sh; do
-		[ -f "$t" ] || continue
-		name=${t##*/}
-		name=${name%.sh}
-		want "$name" || continue
-		mkdir "$log/claim-$name" 2>/dev/null || continue
-		timeout "$tmo" sh "$t" >"$log/sh-$name.out" 2>"$log/sh-$name.err"
-		echo $? >"$log/sh-$name.rc"
-	done
-}
-lanes=${TEST_JOBS:-2}
-i=0
-while [ $i -lt "$lanes" ]; do
-	sh_lane &
-	i=$((i + 1))
-done
+# the shell tests: all lanes now, or (TEST_OVERLAP) the last one here
+if [ $overlap = yes ]; then
+	sh_lane
+else
+	start_lanes "$lanes"
+fi
 wait
 for t in tests/sh/*.sh; do
 	[ -f "$t" ] || continue
 	name=${t##*/}
 	name=${name%.sh}
 	want "$name" || continue
+	if skipped "$name"; then
+		echo "sh $name: skipped (TEST_SKIP)" >&2
+		continue
+	fi
 	out=$log/sh-$name.out
 	rc=$(cat "$log/sh-$name.rc" 2>/dev/null || echo 127)
 	count "$out"
