@@ -64,13 +64,56 @@ tests-build: bladesh $(UNIT_BIN) $(B)/tests/readerr-hook
 check: tests-build
 	sh tests/run.sh
 
+# Parallel builds inside check-sanitize: -j$(JOBS) (the
+# machine's cores), or nothing when make already runs with -j (jobserver).
+JOBS ?= $(shell nproc 2>/dev/null || echo 2)
+PAR = $(if $(filter -j%,$(MAKEFLAGS)),,-j$(JOBS))
+
 # The whole suite built with AddressSanitizer and UndefinedBehaviorSanitizer,
 # in a copy of the tree under build/san (this tree's config.mk is untouched).
+# To keep make check-all inside CI's time budget (10 minutes on 2 cores) it
+# skips the shell tests in SAN_SKIP, the slowest under the sanitizers; they
+# run unsanitized in make check:
+#   tests/sh/diagnose.sh  ~175 s under ASan (~75 s in make check)
+#   tests/sh/scripts.sh   ~70 s under ASan (~35 s in make check); every
+#                         function it reaches is reached by the rest
+# diagnose.sh is the only test that reaches the diagnose command
+# (src/sh_diag_*.c), so its first case runs in its place under ASan
+# (SAN_DIAGNOSE_BSH, ~18 s: detuning-mass found in a noisy record, extend,
+# compare). Not reached under ASan then: diagnose's holdout_record= and the
+# friction-parameters candidate (diagnose.sh's so and fp cases).
+# Each skipped test is named in the output. The whole sanitized suite, with
+# nothing skipped: make check-sanitize SAN_FULL=1 (or make check-all SAN_FULL=1).
+SAN_SKIP = diagnose scripts
+SAN_FULL =
+san_skip = $(if $(SAN_FULL),,$(SAN_SKIP))
+SAN_ENV = ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1
+define SAN_DIAGNOSE_BSH
+reference blades=2
+friction-element pull=10
+excite harmonic amplitude=15 frequency=131.65 phase_deg=180 off=0.1
+extension detuning-mass dm=0.003 blade=1
+run name=truth duration=0.25 dt=2e-4 record={v2} out=san-diagnose.dat quiet=yes
+extension none
+record rig file=san-diagnose.dat noise=2e-6 seed=7
+diagnose fit=0:0.15 reduce=4 rtol=1e-4 quiet=yes candidates={detuning-mass quadratic-damping sensor-offset}
+extend detuning-mass
+compare from=0.15 spectrum=no
+endef
+export SAN_DIAGNOSE_BSH
 check-sanitize:
 	rm -rf $(B)/san && mkdir -p $(B)/san
 	git ls-files -co --exclude-standard | tar -cf - -T - | tar -xf - -C $(B)/san
-	cd $(B)/san && ./configure --enable-sanitizers && $(MAKE) tests-build && \
-		ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1 sh tests/run.sh
+	cd $(B)/san && ./configure --enable-sanitizers && $(MAKE) $(PAR) tests-build
+	@for t in $(san_skip); do echo "check-sanitize: skipped tests/sh/$$t.sh (slow under ASan; runs in make check; make check-sanitize SAN_FULL=1 runs it)"; done
+ifneq ($(filter diagnose,$(san_skip)),)
+	@cd $(B)/san && printf '%s\n' "$$SAN_DIAGNOSE_BSH" >san-diagnose.bsh && \
+		$(SAN_ENV) ./bladesh san-diagnose.bsh >san-diagnose.out 2>&1 && \
+		grep -q '^cause: detuning-mass' san-diagnose.out && grep -q '^extended: detuning-mass' san-diagnose.out && \
+		echo "check-sanitize: PASS diagnose's detuning-mass case under ASan (in place of tests/sh/diagnose.sh)" || \
+		{ echo "check-sanitize: FAIL diagnose's detuning-mass case under ASan ($(B)/san/san-diagnose.out):"; tail -n 20 san-diagnose.out; exit 1; }
+endif
+	cd $(B)/san && TEST_SKIP='$(san_skip)' TEST_OVERLAP=1 $(SAN_ENV) sh tests/run.sh
 
 # What CI runs (the README's test command): the suite, the suite again under
 # ASan and UBSan, a subset under memcheck, and each fuzz harness for 60 s.
