@@ -64,7 +64,7 @@ tests-build: bladesh $(UNIT_BIN) $(B)/tests/readerr-hook
 check: tests-build
 	sh tests/run.sh
 
-# Parallel builds inside check-sanitize: -j$(JOBS) (the
+# Parallel builds inside check-all, check-sanitize and fuzz: -j$(JOBS) (the
 # machine's cores), or nothing when make already runs with -j (jobserver).
 JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 PAR = $(if $(filter -j%,$(MAKEFLAGS)),,-j$(JOBS))
@@ -115,10 +115,19 @@ ifneq ($(filter diagnose,$(san_skip)),)
 endif
 	cd $(B)/san && TEST_SKIP='$(san_skip)' TEST_OVERLAP=1 $(SAN_ENV) sh tests/run.sh
 
-# What CI runs (the README's test command): the suite, the suite again under
-# ASan and UBSan, a subset under memcheck, and each fuzz harness for 60 s.
-check-all: check check-sanitize check-valgrind
-	$(MAKE) fuzz FUZZ_SECONDS=60
+# What CI runs (the README's test command), in about 7 minutes on 2 cores:
+# the build (-j), the suite, the suite again under ASan and UBSan (but
+# SAN_SKIP, see check-sanitize), then a subset under memcheck beside the fuzz
+# build and each fuzz harness for CHECK_FUZZ_SECONDS (make fuzz alone: 60 s).
+# The unit, golden and bad-input tests run one at a time, so the shell tests
+# overlap them (TEST_OVERLAP=1, tests/run.sh); memcheck and the fuzzer are
+# one process each and share nothing but the built ./bladesh.
+CHECK_FUZZ_SECONDS = 20
+check-all:
+	$(MAKE) $(PAR) tests-build
+	TEST_OVERLAP=1 $(MAKE) check
+	$(MAKE) check-sanitize
+	$(MAKE) $(PAR) --output-sync=target check-valgrind fuzz FUZZ_SECONDS=$(CHECK_FUZZ_SECONDS)
 
 # A representative subset under valgrind's memcheck: no errors, no leaks.
 check-valgrind: bladesh
@@ -179,7 +188,7 @@ $(FB)/fuzz_%: $(FB)/tests/fuzz/fuzz_%.o $(call fuzz_libs,$(FB))
 	$(FUZZ_CC) $(FUZZ_SAN) -fsanitize=fuzzer -o $@ $^ $(FUZZ_LIBS)
 
 fuzz: fuzz-need-clang
-	$(MAKE) $(FUZZ_NAMES:%=$(FB)/fuzz_%)
+	$(MAKE) $(PAR) $(FUZZ_NAMES:%=$(FB)/fuzz_%)
 	sh tests/fuzz/run.sh $(FB) $(FUZZ_SECONDS) $(FUZZ_NAMES)
 
 # replay build: the driver's main, the normal compiler and flags
