@@ -78,42 +78,62 @@ PAR = $(if $(filter -j%,$(MAKEFLAGS)),,-j$(JOBS))
 #   tests/sh/scripts.sh   ~70 s under ASan (~35 s in make check); every
 #                         function it reaches is reached by the rest
 # diagnose.sh is the only test that reaches the diagnose command
-# (src/sh_diag_*.c), so its first case runs in its place under ASan
-# (SAN_DIAGNOSE_BSH, ~18 s: detuning-mass found in a noisy record, extend,
-# compare). Not reached under ASan then: diagnose's holdout_record= and the
-# friction-parameters candidate (diagnose.sh's so and fp cases).
+# (src/sh_diag_*.c), so while it is skipped the copy gets a shell test of
+# diagnose.sh's first case, tests/sh/diagnose-dm.sh (SAN_DIAGNOSE_SH, ~18 s
+# under ASan: detuning-mass named in a noisy record, extend, compare; it
+# reaches 48 of the 53 functions only diagnose.sh reaches). Not reached under
+# ASan then: diagnose's holdout_record= and the friction-parameters candidate
+# (diagnose.sh's so and fp cases).
 # Each skipped test is named in the output. The whole sanitized suite, with
 # nothing skipped: make check-sanitize SAN_FULL=1 (or make check-all SAN_FULL=1).
 SAN_SKIP = diagnose scripts
 SAN_FULL =
 san_skip = $(if $(SAN_FULL),,$(SAN_SKIP))
-SAN_ENV = ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1
-define SAN_DIAGNOSE_BSH
+define SAN_DIAGNOSE_SH
+#!/bin/sh
+# tests/sh/diagnose-dm.sh, written by make check-sanitize (see the Makefile)
+# into its copy of the tree while tests/sh/diagnose.sh is skipped there: that
+# test's first case, under ASan and UBSan.
+NAME=diagnose-dm
+. tests/shlib.sh
+cat >"$$tmp/dm.bsh" <<'BSH'
 reference blades=2
 friction-element pull=10
 excite harmonic amplitude=15 frequency=131.65 phase_deg=180 off=0.1
 extension detuning-mass dm=0.003 blade=1
-run name=truth duration=0.25 dt=2e-4 record={v2} out=san-diagnose.dat quiet=yes
+run name=truth duration=0.25 dt=2e-4 record={v2} out=dm.dat quiet=yes
 extension none
-record rig file=san-diagnose.dat noise=2e-6 seed=7
+record rig file=dm.dat noise=2e-6 seed=7
 diagnose fit=0:0.15 reduce=4 rtol=1e-4 quiet=yes candidates={detuning-mass quadratic-damping sensor-offset}
+set before [compare from=0.15 spectrum=no]
 extend detuning-mass
-compare from=0.15 spectrum=no
+set after [compare from=0.15 spectrum=no]
+puts "heldout_before_m: $$before"
+puts "heldout_after_m: $$after"
+BSH
+(cd "$$tmp" && "$$bin" dm.bsh >dm.out 2>dm.err)
+rc=$$?
+o=$$tmp/dm.out
+if [ $$rc = 0 ]; then
+	dm=$$(fig "$$o" best_dm) se=$$(fig "$$o" best_dm_se)
+	check diagnose-dm-named "\"$$(fig "$$o" cause)\" == \"detuning-mass\""
+	check diagnose-dm-within-3se "($$dm - 0.003)^2 <= 9 * $$se^2 && $$se > 0 && $$se < 0.0003"
+	check extend-dm-heldout "$$(fig "$$o" heldout_after_m) < 1.3 * 2e-6 && $$(fig "$$o" heldout_before_m) > 5 * $$(fig "$$o" heldout_after_m)"
+else
+	fail diagnose-dm "exit status $$rc: $$(tail -n 5 "$$tmp/dm.err" | tr '\n' '|')"
+fi
 endef
-export SAN_DIAGNOSE_BSH
+export SAN_DIAGNOSE_SH
 check-sanitize:
 	rm -rf $(B)/san && mkdir -p $(B)/san
 	git ls-files -co --exclude-standard | tar -cf - -T - | tar -xf - -C $(B)/san
+ifneq ($(filter diagnose,$(san_skip)),)
+	printf '%s\n' "$$SAN_DIAGNOSE_SH" >$(B)/san/tests/sh/diagnose-dm.sh
+endif
 	cd $(B)/san && ./configure --enable-sanitizers && $(MAKE) $(PAR) tests-build
 	@for t in $(san_skip); do echo "check-sanitize: skipped tests/sh/$$t.sh (slow under ASan; runs in make check; make check-sanitize SAN_FULL=1 runs it)"; done
-ifneq ($(filter diagnose,$(san_skip)),)
-	@cd $(B)/san && printf '%s\n' "$$SAN_DIAGNOSE_BSH" >san-diagnose.bsh && \
-		$(SAN_ENV) ./bladesh san-diagnose.bsh >san-diagnose.out 2>&1 && \
-		grep -q '^cause: detuning-mass' san-diagnose.out && grep -q '^extended: detuning-mass' san-diagnose.out && \
-		echo "check-sanitize: PASS diagnose's detuning-mass case under ASan (in place of tests/sh/diagnose.sh)" || \
-		{ echo "check-sanitize: FAIL diagnose's detuning-mass case under ASan ($(B)/san/san-diagnose.out):"; tail -n 20 san-diagnose.out; exit 1; }
-endif
-	cd $(B)/san && TEST_SKIP='$(san_skip)' TEST_OVERLAP=1 $(SAN_ENV) sh tests/run.sh
+	cd $(B)/san && TEST_SKIP='$(san_skip)' TEST_OVERLAP=1 \
+		ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1 sh tests/run.sh
 
 # What CI runs (the README's test command), in about 7 minutes on 2 cores:
 # the build (-j), the suite, the suite again under ASan and UBSan (but
