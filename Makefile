@@ -137,17 +137,18 @@ endif
 
 # What CI runs (the README's test command), in about 7 minutes on 2 cores:
 # the build (-j), the suite, the suite again under ASan and UBSan (but
-# SAN_SKIP, see check-sanitize), then a subset under memcheck beside the fuzz
-# build and each fuzz harness for CHECK_FUZZ_SECONDS (make fuzz alone: 60 s).
-# The unit, golden and bad-input tests run one at a time, so the shell tests
-# overlap them (TEST_OVERLAP=1, tests/run.sh); memcheck and the fuzzer are
-# one process each and share nothing but the built ./bladesh.
+# SAN_SKIP, see check-sanitize), then a subset under memcheck beside the
+# fuzz build, and each fuzz harness for CHECK_FUZZ_SECONDS, JOBS at a time
+# (make fuzz alone: 60 s each, one at a time). The unit, golden and
+# bad-input tests run one at a time, so the shell tests overlap them
+# (TEST_OVERLAP=1, tests/run.sh); memcheck and each fuzzer are one process,
+# share nothing but the built ./bladesh, and fuzzing is bounded by time.
 CHECK_FUZZ_SECONDS = 20
 check-all:
 	$(MAKE) $(PAR) tests-build
 	TEST_OVERLAP=1 $(MAKE) check
 	$(MAKE) check-sanitize
-	$(MAKE) $(PAR) --output-sync=target check-valgrind fuzz FUZZ_SECONDS=$(CHECK_FUZZ_SECONDS)
+	FUZZ_JOBS=$(JOBS) $(MAKE) $(PAR) --output-sync=target check-valgrind fuzz FUZZ_SECONDS=$(CHECK_FUZZ_SECONDS)
 
 # A representative subset under valgrind's memcheck: no errors, no leaks.
 check-valgrind: bladesh
