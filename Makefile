@@ -132,7 +132,7 @@ ifneq ($(filter diagnose,$(san_skip)),)
 endif
 	cd $(B)/san && ./configure --enable-sanitizers && $(MAKE) $(PAR) tests-build
 	@for t in $(san_skip); do echo "check-sanitize: skipped tests/sh/$$t.sh (slow under ASan; runs in make check; make check-sanitize SAN_FULL=1 runs it)"; done
-	cd $(B)/san && TEST_SKIP='$(san_skip)' TEST_OVERLAP=1 \
+	cd $(B)/san && TEST_SKIP='$(san_skip)' TEST_OVERLAP=1 TEST_ALONE='$(TEST_ALONE)' \
 		ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1 sh tests/run.sh
 
 # What CI runs (the README's test command), in about 7 minutes on 2 cores:
@@ -143,10 +143,15 @@ endif
 # bad-input tests run one at a time, so the shell tests overlap them
 # (TEST_OVERLAP=1, tests/run.sh); memcheck and each fuzzer are one process,
 # share nothing but the built ./bladesh, and fuzzing is bounded by time.
+# test_sh_repl drives bladesh through a terminal and times it: with both
+# cores busy its repl-run-kept check can see "stopped" instead of
+# "interrupted" (Ctrl-C inside the run's output callback), so it runs
+# before the shell lanes start (TEST_ALONE).
+TEST_ALONE = test_sh_repl
 CHECK_FUZZ_SECONDS = 20
 check-all:
 	$(MAKE) $(PAR) tests-build
-	TEST_OVERLAP=1 $(MAKE) check
+	TEST_OVERLAP=1 TEST_ALONE='$(TEST_ALONE)' $(MAKE) check
 	$(MAKE) check-sanitize
 	FUZZ_JOBS=$(JOBS) $(MAKE) $(PAR) --output-sync=target check-valgrind fuzz FUZZ_SECONDS=$(CHECK_FUZZ_SECONDS)
 

@@ -15,6 +15,9 @@
 #                    unit, golden and bad-input tests (which run one at a
 #                    time); the remaining lane joins after them (CI: the
 #                    suite in less time on 2 cores, same checks and output)
+#   TEST_ALONE="t"   with TEST_OVERLAP, the unit tests named (build/tests/t)
+#                    run first, before the lanes start: tests that time a
+#                    terminal and may fail on a busy machine
 
 top=$(pwd)
 pat=${1:-}
@@ -64,15 +67,14 @@ start_lanes() {
 	done
 }
 overlap=no
-if [ "${TEST_OVERLAP:-}" = 1 ] && [ "$lanes" -gt 1 ]; then
-	overlap=yes
-	start_lanes $((lanes - 1))
-fi
+[ "${TEST_OVERLAP:-}" = 1 ] && [ "$lanes" -gt 1 ] && overlap=yes
+# alone NAME: true if the unit test NAME runs before the lanes (TEST_ALONE)
+alone() { [ $overlap = yes ] && case " ${TEST_ALONE:-} " in *" $1 "*) return 0 ;; *) return 1 ;; esac; }
 
-for t in build/tests/test_*; do
-	[ -x "$t" ] || continue
+# unit_test PATH: runs one unit test binary and counts its results
+unit_test() {
+	t=$1
 	name=${t##*/}
-	want "$name" || continue
 	out=$log/$name.out
 	timeout "$tmo" "$t" >"$out" 2>"$log/$name.err"
 	rc=$?
@@ -83,6 +85,13 @@ for t in build/tests/test_*; do
 		failed=$((failed + 1))
 	fi
 	echo "unit $name: $(grep -ac '^PASS ' "$out") passed, $(grep -ac '^FAIL ' "$out") failed" >&2
+}
+for t in build/tests/test_*; do
+	[ -x "$t" ] && want "${t##*/}" && alone "${t##*/}" && unit_test "$t"
+done
+[ $overlap = yes ] && start_lanes $((lanes - 1))
+for t in build/tests/test_*; do
+	[ -x "$t" ] && want "${t##*/}" && ! alone "${t##*/}" && unit_test "$t"
 done
 
 # Script cases: NAME.bsh run by bladesh, or NAME.sh run by sh with $BLADESH
