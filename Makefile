@@ -64,18 +64,96 @@ tests-build: bladesh $(UNIT_BIN) $(B)/tests/readerr-hook
 check: tests-build
 	sh tests/run.sh
 
+# Parallel builds inside check-all, check-sanitize and fuzz: -j$(JOBS) (the
+# machine's cores), or nothing when make already runs with -j (jobserver).
+JOBS ?= $(shell nproc 2>/dev/null || echo 2)
+PAR = $(if $(filter -j%,$(MAKEFLAGS)),,-j$(JOBS))
+
 # The whole suite built with AddressSanitizer and UndefinedBehaviorSanitizer,
 # in a copy of the tree under build/san (this tree's config.mk is untouched).
+# To keep make check-all inside CI's time budget (10 minutes on 2 cores) it
+# skips the shell tests in SAN_SKIP, the slowest under the sanitizers; they
+# run unsanitized in make check:
+#   tests/sh/diagnose.sh  ~175 s under ASan (~75 s in make check)
+#   tests/sh/scripts.sh   ~70 s under ASan (~35 s in make check); every
+#                         function it reaches is reached by the rest
+# diagnose.sh is the only test that reaches the diagnose command
+# (src/sh_diag_*.c), so while it is skipped the copy gets a shell test of
+# diagnose.sh's first case, tests/sh/diagnose-dm.sh (SAN_DIAGNOSE_SH, ~18 s
+# under ASan: detuning-mass named in a noisy record, extend, compare; it
+# reaches 48 of the 53 functions only diagnose.sh reaches). Not reached under
+# ASan then: diagnose's holdout_record= and the friction-parameters candidate
+# (diagnose.sh's so and fp cases).
+# Each skipped test is named in the output. The whole sanitized suite, with
+# nothing skipped: make check-sanitize SAN_FULL=1 (or make check-all SAN_FULL=1).
+SAN_SKIP = diagnose scripts
+SAN_FULL =
+san_skip = $(if $(SAN_FULL),,$(SAN_SKIP))
+define SAN_DIAGNOSE_SH
+#!/bin/sh
+# tests/sh/diagnose-dm.sh, written by make check-sanitize (see the Makefile)
+# into its copy of the tree while tests/sh/diagnose.sh is skipped there: that
+# test's first case, under ASan and UBSan.
+NAME=diagnose-dm
+. tests/shlib.sh
+cat >"$$tmp/dm.bsh" <<'BSH'
+reference blades=2
+friction-element pull=10
+excite harmonic amplitude=15 frequency=131.65 phase_deg=180 off=0.1
+extension detuning-mass dm=0.003 blade=1
+run name=truth duration=0.25 dt=2e-4 record={v2} out=dm.dat quiet=yes
+extension none
+record rig file=dm.dat noise=2e-6 seed=7
+diagnose fit=0:0.15 reduce=4 rtol=1e-4 quiet=yes candidates={detuning-mass quadratic-damping sensor-offset}
+set before [compare from=0.15 spectrum=no]
+extend detuning-mass
+set after [compare from=0.15 spectrum=no]
+puts "heldout_before_m: $$before"
+puts "heldout_after_m: $$after"
+BSH
+(cd "$$tmp" && "$$bin" dm.bsh >dm.out 2>dm.err)
+rc=$$?
+o=$$tmp/dm.out
+if [ $$rc = 0 ]; then
+	dm=$$(fig "$$o" best_dm) se=$$(fig "$$o" best_dm_se)
+	check diagnose-dm-named "\"$$(fig "$$o" cause)\" == \"detuning-mass\""
+	check diagnose-dm-within-3se "($$dm - 0.003)^2 <= 9 * $$se^2 && $$se > 0 && $$se < 0.0003"
+	check extend-dm-heldout "$$(fig "$$o" heldout_after_m) < 1.3 * 2e-6 && $$(fig "$$o" heldout_before_m) > 5 * $$(fig "$$o" heldout_after_m)"
+else
+	fail diagnose-dm "exit status $$rc: $$(tail -n 5 "$$tmp/dm.err" | tr '\n' '|')"
+fi
+endef
+export SAN_DIAGNOSE_SH
 check-sanitize:
 	rm -rf $(B)/san && mkdir -p $(B)/san
 	git ls-files -co --exclude-standard | tar -cf - -T - | tar -xf - -C $(B)/san
-	cd $(B)/san && ./configure --enable-sanitizers && $(MAKE) tests-build && \
+ifneq ($(filter diagnose,$(san_skip)),)
+	printf '%s\n' "$$SAN_DIAGNOSE_SH" >$(B)/san/tests/sh/diagnose-dm.sh
+endif
+	cd $(B)/san && ./configure --enable-sanitizers && $(MAKE) $(PAR) tests-build
+	@for t in $(san_skip); do echo "check-sanitize: skipped tests/sh/$$t.sh (slow under ASan; runs in make check; make check-sanitize SAN_FULL=1 runs it)"; done
+	cd $(B)/san && TEST_SKIP='$(san_skip)' TEST_OVERLAP=1 TEST_ALONE='$(TEST_ALONE)' \
 		ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1 sh tests/run.sh
 
-# What CI runs (the README's test command): the suite, the suite again under
-# ASan and UBSan, a subset under memcheck, and each fuzz harness for 60 s.
-check-all: check check-sanitize check-valgrind
-	$(MAKE) fuzz FUZZ_SECONDS=60
+# What CI runs (the README's test command), in about 7 minutes on 2 cores:
+# the build (-j), the suite, the suite again under ASan and UBSan (but
+# SAN_SKIP, see check-sanitize), then a subset under memcheck beside the
+# fuzz build, and each fuzz harness for CHECK_FUZZ_SECONDS, JOBS at a time
+# (make fuzz alone: 60 s each, one at a time). The unit, golden and
+# bad-input tests run one at a time, so the shell tests overlap them
+# (TEST_OVERLAP=1, tests/run.sh); memcheck and each fuzzer are one process,
+# share nothing but the built ./bladesh, and fuzzing is bounded by time.
+# test_sh_repl drives bladesh through a terminal and times it: with both
+# cores busy its repl-run-kept check can see "stopped" instead of
+# "interrupted" (Ctrl-C inside the run's output callback), so it runs
+# before the shell lanes start (TEST_ALONE).
+TEST_ALONE = test_sh_repl
+CHECK_FUZZ_SECONDS = 20
+check-all:
+	$(MAKE) $(PAR) tests-build
+	TEST_OVERLAP=1 TEST_ALONE='$(TEST_ALONE)' $(MAKE) check
+	$(MAKE) check-sanitize
+	FUZZ_JOBS=$(JOBS) $(MAKE) $(PAR) --output-sync=target check-valgrind fuzz FUZZ_SECONDS=$(CHECK_FUZZ_SECONDS)
 
 # A representative subset under valgrind's memcheck: no errors, no leaks.
 check-valgrind: bladesh
@@ -136,7 +214,7 @@ $(FB)/fuzz_%: $(FB)/tests/fuzz/fuzz_%.o $(call fuzz_libs,$(FB))
 	$(FUZZ_CC) $(FUZZ_SAN) -fsanitize=fuzzer -o $@ $^ $(FUZZ_LIBS)
 
 fuzz: fuzz-need-clang
-	$(MAKE) $(FUZZ_NAMES:%=$(FB)/fuzz_%)
+	$(MAKE) $(PAR) $(FUZZ_NAMES:%=$(FB)/fuzz_%)
 	sh tests/fuzz/run.sh $(FB) $(FUZZ_SECONDS) $(FUZZ_NAMES)
 
 # replay build: the driver's main, the normal compiler and flags

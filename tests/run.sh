@@ -6,6 +6,18 @@
 #   golden tests    tests/golden/NAME.bsh         (stdout, stderr, exit status)
 #   shell tests     tests/sh/*.sh                 (man pages, REPL, scripts)
 # Optional argument: a pattern; only tests whose name contains it run.
+# Environment (all optional; unset, the suite runs as described above):
+#   TEST_TIMEOUT=S   seconds each test may take (300)
+#   TEST_JOBS=N      lanes for the shell tests (2)
+#   TEST_SKIP="a b"  shell tests not to run (tests/sh/a.sh, tests/sh/b.sh);
+#                    each is named on stderr as skipped
+#   TEST_OVERLAP=1   start the shell-test lanes but one at once, beside the
+#                    unit, golden and bad-input tests (which run one at a
+#                    time); the remaining lane joins after them (CI: the
+#                    suite in less time on 2 cores, same checks and output)
+#   TEST_ALONE="t"   with TEST_OVERLAP, the unit tests named (build/tests/t)
+#                    run first, before the lanes start: tests that time a
+#                    terminal and may fail on a busy machine
 
 top=$(pwd)
 pat=${1:-}
@@ -27,11 +39,42 @@ count() {
 }
 
 want() { [ -z "$pat" ] || case $1 in *"$pat"*) return 0 ;; *) return 1 ;; esac; }
+# skipped NAME: true if the shell test NAME is in $TEST_SKIP
+skipped() { case " ${TEST_SKIP:-} " in *" $1 "*) return 0 ;; *) return 1 ;; esac; }
 
-for t in build/tests/test_*; do
-	[ -x "$t" ] || continue
+# Shell tests: TEST_JOBS lanes (default 2) each take the next test not yet
+# claimed (mkdir is the lock); the results are counted in name order, after
+# the unit, golden and bad-input tests.
+sh_lane() {
+	for t in tests/sh/*.sh; do
+		[ -f "$t" ] || continue
+		name=${t##*/}
+		name=${name%.sh}
+		want "$name" || continue
+		skipped "$name" && continue
+		mkdir "$log/claim-$name" 2>/dev/null || continue
+		timeout "$tmo" sh "$t" >"$log/sh-$name.out" 2>"$log/sh-$name.err"
+		echo $? >"$log/sh-$name.rc"
+	done
+}
+lanes=${TEST_JOBS:-2}
+# start_lanes N: N lanes in the background
+start_lanes() {
+	i=0
+	while [ $i -lt "$1" ]; do
+		sh_lane &
+		i=$((i + 1))
+	done
+}
+overlap=no
+[ "${TEST_OVERLAP:-}" = 1 ] && [ "$lanes" -gt 1 ] && overlap=yes
+# alone NAME: true if the unit test NAME runs before the lanes (TEST_ALONE)
+alone() { [ $overlap = yes ] && case " ${TEST_ALONE:-} " in *" $1 "*) return 0 ;; *) return 1 ;; esac; }
+
+# unit_test PATH: runs one unit test binary and counts its results
+unit_test() {
+	t=$1
 	name=${t##*/}
-	want "$name" || continue
 	out=$log/$name.out
 	timeout "$tmo" "$t" >"$out" 2>"$log/$name.err"
 	rc=$?
@@ -42,6 +85,13 @@ for t in build/tests/test_*; do
 		failed=$((failed + 1))
 	fi
 	echo "unit $name: $(grep -ac '^PASS ' "$out") passed, $(grep -ac '^FAIL ' "$out") failed" >&2
+}
+for t in build/tests/test_*; do
+	[ -x "$t" ] && want "${t##*/}" && alone "${t##*/}" && unit_test "$t"
+done
+[ $overlap = yes ] && start_lanes $((lanes - 1))
+for t in build/tests/test_*; do
+	[ -x "$t" ] && want "${t##*/}" && ! alone "${t##*/}" && unit_test "$t"
 done
 
 # Script cases: NAME.bsh run by bladesh, or NAME.sh run by sh with $BLADESH
@@ -89,31 +139,22 @@ run_cases() {
 run_cases tests/golden golden
 [ -d tests/bad-input ] && run_cases tests/bad-input bad
 
-# Shell tests: TEST_JOBS lanes (default 2) each take the next test not yet
-# claimed (mkdir is the lock); the results are counted in name order.
-sh_lane() {
-	for t in tests/sh/*.sh; do
-		[ -f "$t" ] || continue
-		name=${t##*/}
-		name=${name%.sh}
-		want "$name" || continue
-		mkdir "$log/claim-$name" 2>/dev/null || continue
-		timeout "$tmo" sh "$t" >"$log/sh-$name.out" 2>"$log/sh-$name.err"
-		echo $? >"$log/sh-$name.rc"
-	done
-}
-lanes=${TEST_JOBS:-2}
-i=0
-while [ $i -lt "$lanes" ]; do
-	sh_lane &
-	i=$((i + 1))
-done
+# the shell tests: all lanes now, or (TEST_OVERLAP) the last one here
+if [ $overlap = yes ]; then
+	sh_lane
+else
+	start_lanes "$lanes"
+fi
 wait
 for t in tests/sh/*.sh; do
 	[ -f "$t" ] || continue
 	name=${t##*/}
 	name=${name%.sh}
 	want "$name" || continue
+	if skipped "$name"; then
+		echo "sh $name: skipped (TEST_SKIP)" >&2
+		continue
+	fi
 	out=$log/sh-$name.out
 	rc=$(cat "$log/sh-$name.rc" 2>/dev/null || echo 127)
 	count "$out"
