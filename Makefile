@@ -79,7 +79,7 @@ PAR = $(if $(filter -j%,$(MAKEFLAGS)),,-j$(JOBS))
 #                         function it reaches is reached by the rest
 # diagnose.sh is the only test that reaches the diagnose command
 # (src/sh_diag_*.c), so while it is skipped the copy gets a shell test of
-# diagnose.sh's first case, tests/sh/diagnose-dm.sh (SAN_DIAGNOSE_SH, ~18 s
+# diagnose.sh's first case, tests/sanitize/diagnose-dm.sh (~18 s
 # under ASan: detuning-mass named in a noisy record, extend, compare; it
 # reaches 48 of the 53 functions only diagnose.sh reaches). Not reached under
 # ASan then: diagnose's holdout_record= and the friction-parameters candidate
@@ -89,46 +89,11 @@ PAR = $(if $(filter -j%,$(MAKEFLAGS)),,-j$(JOBS))
 SAN_SKIP = diagnose scripts
 SAN_FULL =
 san_skip = $(if $(SAN_FULL),,$(SAN_SKIP))
-define SAN_DIAGNOSE_SH
-#!/bin/sh
-# tests/sh/diagnose-dm.sh, written by make check-sanitize (see the Makefile)
-# into its copy of the tree while tests/sh/diagnose.sh is skipped there: that
-# test's first case, under ASan and UBSan.
-NAME=diagnose-dm
-. tests/shlib.sh
-cat >"$$tmp/dm.bsh" <<'BSH'
-reference blades=2
-friction-element pull=10
-excite harmonic amplitude=15 frequency=131.65 phase_deg=180 off=0.1
-extension detuning-mass dm=0.003 blade=1
-run name=truth duration=0.25 dt=2e-4 record={v2} out=dm.dat quiet=yes
-extension none
-record rig file=dm.dat noise=2e-6 seed=7
-diagnose fit=0:0.15 reduce=4 rtol=1e-4 quiet=yes candidates={detuning-mass quadratic-damping sensor-offset}
-set before [compare from=0.15 spectrum=no]
-extend detuning-mass
-set after [compare from=0.15 spectrum=no]
-puts "heldout_before_m: $$before"
-puts "heldout_after_m: $$after"
-BSH
-(cd "$$tmp" && "$$bin" dm.bsh >dm.out 2>dm.err)
-rc=$$?
-o=$$tmp/dm.out
-if [ $$rc = 0 ]; then
-	dm=$$(fig "$$o" best_dm) se=$$(fig "$$o" best_dm_se)
-	check diagnose-dm-named "\"$$(fig "$$o" cause)\" == \"detuning-mass\""
-	check diagnose-dm-within-3se "($$dm - 0.003)^2 <= 9 * $$se^2 && $$se > 0 && $$se < 0.0003"
-	check extend-dm-heldout "$$(fig "$$o" heldout_after_m) < 1.3 * 2e-6 && $$(fig "$$o" heldout_before_m) > 5 * $$(fig "$$o" heldout_after_m)"
-else
-	fail diagnose-dm "exit status $$rc: $$(tail -n 5 "$$tmp/dm.err" | tr '\n' '|')"
-fi
-endef
-export SAN_DIAGNOSE_SH
 check-sanitize:
 	rm -rf $(B)/san && mkdir -p $(B)/san
 	git ls-files -co --exclude-standard | tar -cf - -T - | tar -xf - -C $(B)/san
 ifneq ($(filter diagnose,$(san_skip)),)
-	printf '%s\n' "$$SAN_DIAGNOSE_SH" >$(B)/san/tests/sh/diagnose-dm.sh
+	cp tests/sanitize/diagnose-dm.sh $(B)/san/tests/sh/diagnose-dm.sh
 endif
 	cd $(B)/san && ./configure --enable-sanitizers && $(MAKE) $(PAR) tests-build
 	@for t in $(san_skip); do echo "check-sanitize: skipped tests/sh/$$t.sh (slow under ASan; runs in make check; make check-sanitize SAN_FULL=1 runs it)"; done
