@@ -105,6 +105,12 @@ typedef struct bl_run_opts {
 	int events;             /* 1: restart at the kinks of the friction laws */
 	const double *q0, *qd0; /* initial state, n each (NULL: zero) */
 	volatile int *interrupt;/* checked after every step; NULL: none */
+	int sens_loose;         /* bl_sens: 1 leaves the sensitivities out of
+				   the error test: they ride on the state's
+				   steps (fit Jacobians; test_bl_fit_sens: a
+				   third fewer steps, still 1e-5 of the
+				   differences of runs); 0 (default) controls
+				   their error too */
 } bl_run_opts;
 
 /* Result of a run, filled also on failure and interruption. */

@@ -206,7 +206,7 @@ static int cv_setup(cv *c, sens_run *r, const bl_run_opts *o, bl_err *e)
 		c->pbar[k] = fabs(r->sys->laws[0].p[r->par[k]]) > 0 ? fabs(r->sys->laws[0].p[r->par[k]]) : 1;
 	TRY(CVodeSetSensParams(c->mem, NULL, c->pbar, NULL), "CVodeSetSensParams");
 	TRY(CVodeSensEEtolerances(c->mem), "CVodeSensEEtolerances");
-	TRY(CVodeSetSensErrCon(c->mem, SUNTRUE), "CVodeSetSensErrCon");
+	TRY(CVodeSetSensErrCon(c->mem, o->sens_loose ? SUNFALSE : SUNTRUE), "CVodeSetSensErrCon");
 	return 0;
 }
 

@@ -298,6 +298,10 @@ static lfi_status dg_setup(dg_ctx *d)
 		lfi_keys_error(d->in, d->k, "max_runs", "got %lld; must be 2 ... 100000", mr);
 		return LFI_ERROR;
 	}
+	/* the sensitivities are Jacobians for Levenberg-Marquardt here: no
+	   error test of their own (on the demo the friction-parameters fit
+	   took 28 s instead of 54, with the same results) */
+	c->o.sens_loose = 1;
 	if (jobs < 1 || jobs > 64) {
 		lfi_keys_error(d->in, d->k, "jobs", "got %lld; must be 1 ... 64", jobs);
 		return LFI_ERROR;
@@ -890,7 +894,8 @@ static const lfi_cmddef diag_cmds[] = {
 	  "change the compared signals (sensor-offset when the record maps v rather than vsB) makes the "
 	  "candidate not-observable. The Jacobian of the base parameters comes from CVODES forward "
 	  "sensitivities where they apply (law (31) parameters, state signals, no quadratic drag, no "
-	  "elastic contacts, where differences are faster), the "
+	  "elastic contacts, where differences are faster; computed on the steps of the state, without "
+	  "an error test of their own), the "
 	  "rest from forward differences of whole runs (step= relative; for a parameter that may be 0 "
 	  "relative to its default). reduce=K runs the Craig-Bampton reduction with K modes per blade "
 	  "(faster; its own model error counts as misfit), rtol=, atol=, method= as for calibrate. "

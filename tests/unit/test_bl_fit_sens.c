@@ -80,22 +80,24 @@ static void run_v(bl_model *m, int k, double p, double *v)
 	bl_law_paper(&m->fric[0].law, q[0], q[1], q[2], q[3], &e);   /* restore */
 }
 
-static void check_sens(double kt)
+static void check_sens(double kt, int loose)
 {
 	bl_err e = { "" };
 	bl_model *m = rig(kt);
 	bl_system *s = bl_assemble(m, &e);
 	DOF = s->blades[1].shroud_v;
 	bl_run_opts o = tight_opts();
+	o.sens_loose = loose;
 	int par[4] = { BL_SENS_FS, BL_SENS_FD, BL_SENS_D, BL_SENS_CR };
 	col *c = calloc(1, sizeof *c);
 	bl_run_result res;
 	int rc = bl_sens_integrate(s, &o, 4, par, take, c, &res, &e);
 	char nm[64];
-	snprintf(nm, sizeof nm, "sens-run (k_t %g)", kt);
+	snprintf(nm, sizeof nm, "sens-run (k_t %g%s)", kt, loose ? ", no error test on s" : "");
 	if (!tlib_check(rc == 0, nm, "%s", e.msg))
 		return;
-	fprintf(stderr, "sensitivities (k_t %g): %ld steps, %.3g s\n", kt, res.stats.steps, res.wall_s);
+	fprintf(stderr, "sensitivities (k_t %g%s): %ld steps, %.3g s\n", kt, loose ? ", loose" : "", res.stats.steps,
+		res.wall_s);
 	double base[NT];
 	run_v(m, 0, m->fric[0].law.p[0], base);
 	double worst = 0, big = 0;
@@ -115,7 +117,8 @@ static void check_sens(double kt)
 			mag = fmax(mag, fabs(fd));
 		}
 		fprintf(stderr, "%s (k_t %g): max |FD| %g, max |FD - CVODES| %g\n", names[k], kt, mag, err);
-		snprintf(nm, sizeof nm, "%s (k_t %g)%s", names[k], kt, kt > 0 && k == 3 ? ": 0, as it should" : "");
+		snprintf(nm, sizeof nm, "%s (k_t %g%s)%s", names[k], kt, loose ? ", no error test on s" : "",
+			 kt > 0 && k == 3 ? ": 0, as it should" : "");
 		tlib_check(err < 0.02 * mag + 1e-12 && (kt == 0 || k != 3 ? mag > 1e-7 : mag == 0), nm,
 			   "CVODES differs from FD by %g of %g", err, mag);
 	}
@@ -128,7 +131,8 @@ int main(void)
 {
 	for (int i = 0; i < NT; i++)
 		T[i] = i * 1e-4;
-	check_sens(0);
-	check_sens(1e5);
+	check_sens(0, 0);
+	check_sens(1e5, 0);
+	check_sens(0, 1);   /* as diagnose runs them */
 	return tlib_done();
 }
