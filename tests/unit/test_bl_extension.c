@@ -23,6 +23,7 @@
 #include "bl_extension.h"
 #include "bl_friction.h"
 #include "bl_integrate.h"
+#include "bl_reduce.h"
 #include "sh_bl.h"
 #include "sh_commands.h"
 #include <math.h>
@@ -299,6 +300,53 @@ static void test_cs_converge(void)
 	tlib_check(err[1] < err[0] / 2 && err[1] < 0.015 && err[0] > 1e-3,
 		   "contact-stiffness: v2 converges as k_t grows (differences / 2 per decade, < 1.5 % from 1e7 to "
 		   "1e8 N/m)", "%.3g %.3g, base %.3g", err[0], err[1], ebase);
+	bl_system_free(s0);
+	bl_model_free(m);
+}
+
+/* The bristles in the rest of the core: modal analysis leaves them out
+ * (the contacts are not in it), so the modes are the base model's, bit for
+ * bit, with their shapes 0 on the bristle dofs; the Craig-Bampton reduction
+ * keeps them as they are, and its task-1 response follows the full model's
+ * as closely as it does without them. */
+static void test_cs_modes_reduce(void)
+{
+	static rec rf, rr;
+	bl_err e = { "" };
+	bl_model *m = task1(2.0);
+	bl_system *s0 = build(m, "bristles: base assembles");
+	ext(m, "contact-stiffness", "kt", 1e5, NULL, 0);
+	bl_system *s = build(m, "bristles: assembles");
+	if (!s0 || !s)
+		return;
+	bl_modes *a = bl_modal(s0, 6, 1, &e), *b = bl_modal(s, 6, 1, &e);
+	int same = a && b && a->n == b->n && b->ndof == s->n;
+	for (int k = 0; same && k < a->n; k++) {
+		same &= a->freq_hz[k] == b->freq_hz[k];
+		same &= b->shapes[(size_t)k * s->n + s->contacts[0].dof_z] == 0;
+	}
+	CHECK(same, "bristles: the gyroscopic modes are the base model's (no 0 Hz bristle modes), shapes 0 on z");
+	bl_modes_free(a);
+	bl_modes_free(b);
+	bl_reduction *red = bl_reduce(s, 6, &e);
+	const bl_system *rs = red ? bl_reduction_system(red) : NULL;
+	if (!tlib_check(rs != NULL, "bristles: the reduction builds", "%s", e.msg))
+		return;
+	CHECK(rs->contacts[0].kt == 1e5 && rs->contacts[0].dof_z == bl_reduction_map(red, s->contacts[0].dof_z) &&
+	      rs->contacts[1].dof_z >= 0, "bristles: the reduction keeps them, mapped");
+	rec_init(&rf, s->blades[1].shroud_v);
+	rec_init(&rr, rs->blades[1].shroud_v);
+	run(s, CS_T, 1e-4, NULL, &rf, "bristles: full task 1 runs");
+	run(rs, CS_T, 1e-4, NULL, &rr, "bristles: reduced task 1 runs");
+	double err = 0, pk = 0;
+	for (int i = 0; i < rf.n && i < rr.n; i++)
+		err = fmax(err, fabs(rf.v[i] - rr.v[i])), pk = fmax(pk, fabs(rf.v[i]));
+	printf("# bristles: task 1 over %g s, 6 modes per blade (%lld states against %lld) against the full model: "
+	       "max |dv2| / peak %.3g\n", CS_T, (long long)rs->n, (long long)s->n, err / pk);
+	tlib_check(rr.n == rf.n && err < 0.01 * pk, "bristles: the reduced model (6 modes) follows the full one within 1 %",
+		   "%.3g of the peak", err / pk);
+	bl_reduction_free(red);
+	bl_system_free(s);
 	bl_system_free(s0);
 	bl_model_free(m);
 }
@@ -628,5 +676,6 @@ int main(void)
 	test_cs_energy();
 	test_cs_stick();
 	test_cs_converge();
+	test_cs_modes_reduce();
 	return tlib_done();
 }
