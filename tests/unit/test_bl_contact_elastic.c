@@ -85,16 +85,6 @@ static void test_constant_slip(const bl_law *law, double c, const char *what)
 }
 
 /* ---- Jacobian ---- */
-static double relmax(const double *a, const double *b, int64_t n)
-{
-	double e = 0, s = 0;
-	for (int64_t i = 0; i < n; i++) {
-		e = fmax(e, fabs(a[i] - b[i]));
-		s = fmax(s, fabs(b[i]));
-	}
-	return e / (s > 0 ? s : 1);
-}
-
 /* A state of the couple: small displacements, velocities that give contact
  * A the slip cA (and B about -cA / 2), bristles at fractions of g / kt. */
 static void couple_state(const bl_system *s, double cA, double zf, double *y)
@@ -153,7 +143,7 @@ static void test_jacobian(void)
 			memset(yp, 0, (size_t)N2 * sizeof *y);
 			yp[dir] = 1.0;
 			bl_ode_jac_times(ode, 0.0, y, yp, Jv);
-			double r = relmax(Jv, fd, N2);
+			double r = tlib_relmax(Jv, fd, N2);
 			if (r > worst)
 				worst = r, wdir = dir;
 		}
@@ -184,7 +174,7 @@ static void test_jacobian(void)
 			r[i] = xs[i] - gammas[g] * Jv[i];
 		char nm[160];
 		snprintf(nm, sizeof nm, "elastic contacts: Newton solve (I - gamma J) x = b at gamma %g", gammas[g]);
-		double d = relmax(r, b, N2);
+		double d = tlib_relmax(r, b, N2);
 		tlib_check(ok && d < 1e-7, nm, "ok %d, relative residual %.3g", ok, d);
 	}
 	free(y);

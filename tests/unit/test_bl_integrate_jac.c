@@ -23,15 +23,6 @@ static void make_state(double c0, double c1, double *y)
 	y[5 + 2] = c1 + 0.02 * p3 + ue;
 }
 
-static double relmax(const double *a, const double *b, int n)
-{
-	double e = 0, s = 0;
-	for (int i = 0; i < n; i++) {
-		e = fmax(e, fabs(a[i] - b[i]));
-		s = fmax(s, fabs(b[i]));
-	}
-	return e / (s > 0 ? s : 1);
-}
 
 int main(void)
 {
@@ -58,7 +49,7 @@ int main(void)
 			bl_ode_jac_times(ode, 0.01, y, v, Jv);
 			char nm[160];
 			snprintf(nm, sizeof nm, "Jacobian column %d = FD at slips (%g, %g)", dir, cs[k][0], cs[k][1]);
-			double r = relmax(Jv, fd, Y5);
+			double r = tlib_relmax(Jv, fd, Y5);
 			tlib_check(r < 1e-6, nm, "relative difference %.3g", r);
 		}
 	}
@@ -73,7 +64,7 @@ int main(void)
 		bl_system *s0 = tsys5_new(&none, 5.66, 15.0);
 		bl_ode *o0 = bl_ode_new(s0, &e);
 		bl_ode_jac_times(o0, 0.0, y, v, Jn);
-		CHECK(relmax(Jv, Jn, Y5) > 1e-2, "Jacobian: friction derivative N mu'(c) w w^T contributes in micro-slip");
+		CHECK(tlib_relmax(Jv, Jn, Y5) > 1e-2, "Jacobian: friction derivative N mu'(c) w w^T contributes in micro-slip");
 		bl_ode_free(o0);
 		tsys_free(s0);
 	}
@@ -89,7 +80,7 @@ int main(void)
 			for (int i = 0; i < Y5; i++) r[i] = x[i] - gammas[g] * Jx[i];
 			char nm[160];
 			snprintf(nm, sizeof nm, "Newton solve: (I - gamma J) x = b at gamma %g, slips (%g, %g)", gammas[g], cs[k][0], cs[k][1]);
-			double d = relmax(r, b, Y5);
+			double d = tlib_relmax(r, b, Y5);
 			tlib_check(ok && d < 1e-10, nm, "ok %d, relative residual %.3g", ok, d);
 		}
 	bl_ode_free(ode);

@@ -12,6 +12,8 @@ extern int tlib_failed, tlib_passed;
 int tlib_check(int cond, const char *name, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
 /* |got - want| <= tol_abs + tol_rel * |want| */
 int tlib_close(double got, double want, double tol_rel, double tol_abs, const char *name);
+/* max |a - b| / max |b| over n entries (1 in the denominator if b is 0). */
+double tlib_relmax(const double *a, const double *b, long n);
 /* Prints a summary line to stderr and returns the exit status. */
 int tlib_done(void);
 

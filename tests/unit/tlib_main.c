@@ -31,6 +31,16 @@ int tlib_close(double got, double want, double tol_rel, double tol_abs, const ch
 			  got, want, err, tol_abs + tol_rel * fabs(want));
 }
 
+double tlib_relmax(const double *a, const double *b, long n)
+{
+	double e = 0, s = 0;
+	for (long i = 0; i < n; i++) {
+		e = fmax(e, fabs(a[i] - b[i]));
+		s = fmax(s, fabs(b[i]));
+	}
+	return e / (s > 0 ? s : 1);
+}
+
 int tlib_done(void)
 {
 	fflush(stdout);
