@@ -27,11 +27,11 @@ static double quad_form(const bl_csc *A, const double *x)
 double bli_stored(const bl_ode *ode, const double *u)
 {
 	double E = 0.0;
-	for (int k = 0; k < ode->nc; k++)
-		if (ode->c[k].kt > 0) {
-			double z = u[ode->c[k].dof[ode->c[k].nd - 1]];
-			E += 0.5 * ode->c[k].kt * z * z;
-		}
+	for (int k = 0; k < ode->nc; k++) {
+		int64_t dz = bli_zdof(&ode->c[k]);
+		if (dz >= 0)
+			E += 0.5 * ode->c[k].kt * u[dz] * u[dz];
+	}
 	return E;
 }
 

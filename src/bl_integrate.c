@@ -184,7 +184,7 @@ static int deliver(drv *d, double t, const double *y, const double *quad)
 	for (int k = 0; k < ode->nc; k++) {
 		const bli_contact *c = &ode->c[k];
 		d->slip[k] = bli_slip(c, y + ode->n);
-		d->ftan[k] = bli_contact_force(c, y + ode->n, NULL);
+		d->ftan[k] = bli_contact_force(c, y + ode->n, d->slip[k], NULL);
 	}
 	info.ncontacts = ode->nc;
 	info.slip = d->slip;

@@ -75,15 +75,23 @@ static inline double bli_slip(const bli_contact *c, const double *u)
 	return v;
 }
 
-/* Contact c at velocities u: returns its tangential force F_t (N mu(c), or
- * kt z of an elastic contact); *fz (if not NULL) the force on the bristle
- * dof, kt c - kt^2 |c| z / g(c), 0 for a rigid contact. The generalized
- * forces are -w_a F_t on the slip dofs and *fz on the bristle dof. */
-double bli_contact_force(const bli_contact *c, const double *u, double *fz);
+/* The bristle dof of an elastic contact (its last), -1 for a rigid one. */
+static inline int64_t bli_zdof(const bli_contact *c)
+{
+	return c->kt > 0 ? c->dof[c->nd - 1] : -1;
+}
+
+/* Contact c at velocities u, slipping at v = bli_slip(c, u): returns its
+ * tangential force F_t (N mu(v), or kt z of an elastic contact); *fz (if
+ * not NULL) the force on the bristle dof, kt v - kt^2 |v| z / g(v), 0 for
+ * a rigid contact. The generalized forces are -w_a F_t on the slip dofs
+ * and *fz on the bristle dof. */
+double bli_contact_force(const bli_contact *c, const double *u, double v, double *fz);
 /* Its block of C' = -dr/du over its nd dofs, cj[4 a + b]. */
 void bli_contact_jac(const bli_contact *c, const double *u, double *cj);
 /* Its dissipation rate, F_t c - fz z (>= 0): the power the structure gives
- * the contact less the rate of the energy stored in it. */
+ * the contact less the rate of the energy stored in it (N mu(c) c, or
+ * kt^2 |c| z^2 / g(c)). */
 double bli_contact_loss(const bli_contact *c, const double *u);
 /* Energy stored in the elastic contacts, sum 1/2 kt z^2. */
 double bli_stored(const bl_ode *ode, const double *u);

@@ -148,15 +148,15 @@ static double bristle_phi(const bli_contact *c, double v, double *dphi)
 	return fabs(v) / g;
 }
 
-double bli_contact_force(const bli_contact *c, const double *u, double *fz)
+double bli_contact_force(const bli_contact *c, const double *u, double v, double *fz)
 {
-	double v = bli_slip(c, u);
-	if (!(c->kt > 0)) {
+	int64_t dz = bli_zdof(c);
+	if (dz < 0) {
 		if (fz)
 			*fz = 0.0;
 		return c->N * c->law->mu(c->law, v, NULL);
 	}
-	double z = u[c->dof[c->nd - 1]];
+	double z = u[dz];
 	if (fz)
 		*fz = c->kt * (v - c->kt * bristle_phi(c, v, NULL) * z);
 	return c->kt * z;
@@ -178,7 +178,7 @@ void bli_contact_jac(const bli_contact *c, const double *u, double *cj)
 		return;
 	}
 	int zi = c->nd - 1;
-	double dphi, phi = bristle_phi(c, v, &dphi), z = u[c->dof[zi]], kt = c->kt;
+	double dphi, phi = bristle_phi(c, v, &dphi), z = u[bli_zdof(c)], kt = c->kt;
 	for (int a = 0; a < zi; a++) {
 		cj[4 * a + zi] = kt * c->w[a];
 		cj[4 * zi + a] = (-kt + kt * kt * z * dphi) * c->w[a];
@@ -188,21 +188,23 @@ void bli_contact_jac(const bli_contact *c, const double *u, double *cj)
 
 double bli_contact_loss(const bli_contact *c, const double *u)
 {
-	double fz, F = bli_contact_force(c, u, &fz);
-	double z = c->kt > 0 ? u[c->dof[c->nd - 1]] : 0.0;
-	return F * bli_slip(c, u) - fz * z;
+	double v = bli_slip(c, u);
+	int64_t dz = bli_zdof(c);
+	if (dz < 0)
+		return c->N * c->law->mu(c->law, v, NULL) * v;
+	double z = u[dz];
+	return c->kt * c->kt * bristle_phi(c, v, NULL) * z * z;
 }
 
 void bl_ode_tolerances(const bl_ode *ode, double atol, double atol_v, double *a)
 {
 	for (int64_t k = 0; k < ode->n; k++)
 		a[k] = atol, a[ode->n + k] = atol_v;
-	for (int k = 0; k < ode->nc; k++)
-		if (ode->c[k].kt > 0) {
-			int64_t d = ode->c[k].dof[ode->c[k].nd - 1];
-			a[d] = 1e30;
-			a[ode->n + d] = atol;
-		}
+	for (int k = 0; k < ode->nc; k++) {
+		int64_t d = bli_zdof(&ode->c[k]);
+		if (d >= 0)
+			a[d] = 1e30, a[ode->n + d] = atol;
+	}
 }
 
 int bl_ode_max_order(const bl_ode *ode, const bl_run_opts *o)
@@ -243,11 +245,11 @@ void bl_ode_contact_forces(const bl_ode *ode, const double *y, double *r)
 	const double *u = y + ode->n;
 	for (int k = 0; k < ode->nc; k++) {
 		const bli_contact *c = &ode->c[k];
-		double fz, F = bli_contact_force(c, u, &fz);
+		double fz, F = bli_contact_force(c, u, bli_slip(c, u), &fz);
 		for (int l = 0; l < c->nd; l++)
 			r[c->dof[l]] -= c->w[l] * F;
-		if (c->kt > 0)
-			r[c->dof[c->nd - 1]] += fz;
+		if (bli_zdof(c) >= 0)
+			r[bli_zdof(c)] += fz;
 	}
 }
 
