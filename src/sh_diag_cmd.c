@@ -531,25 +531,25 @@ static int dg_stop(void *in)
  * to fit (the core entry with all its parameters in the base fit). */
 static int dg_task_of(dg_ctx *d, int i, const double *base, dg_cand *q, dg_task *t)
 {
+	const bl_extension *x = d->cx[i];
 	memset(q, 0, sizeof *q);
-	snprintf(q->name, sizeof q->name, "%s", d->cx[i]->name);
+	snprintf(q->name, sizeof q->name, "%s", x->name);
 	memcpy(t->base, base, sizeof t->base);
 	t->nb = d->nb;
-	if (d->cx[i]->core) {
-		if ((t->nb = core_names(d, d->cx[i], t->names)) == d->nb)
+	t->cost = 0;
+	if (x->core) {   /* the base parameters and the law's others */
+		if ((t->nb = core_names(d, x, t->names)) == d->nb)
 			return 0;
 		for (int j = d->nb; j < t->nb; j++)
 			sh_meas_param_get(d->in, d->s->model, t->names[j], &t->base[j], -1);
-		q->x = NULL;
-		t->cost = t->nb;
-		return 1;
+	} else {         /* the base parameters and the extension's */
+		for (int j = 0; j < t->nb; j++)
+			t->names[j] = d->bname[j];
+		q->x = x;
+		for (int k = 0; k < x->np; k++)
+			t->cost += x->param[k].fit;
 	}
-	for (int j = 0; j < t->nb; j++)
-		t->names[j] = d->bname[j];
-	q->x = d->cx[i];
-	t->cost = t->nb;
-	for (int k = 0; k < q->x->np; k++)
-		t->cost += q->x->param[k].fit;
+	t->cost += t->nb;
 	return 1;
 }
 
@@ -585,15 +585,14 @@ static lfi_status dg_fit_candidates(dg_ctx *d, const double *base)
 	}
 	d->st->nc = 1 + n;
 	for (int i = 0; i < n; i++) {
-		if (rcs[i] > -2 && b[i].cand.name[0])
-			c[i] = b[i].cand;   /* fitted, or failed with its status */
-		else if (rcs[i] > -2)
-			snprintf(c[i].status, sizeof c[i].status, "not fitted");
-		if (rcs[i] <= -2) {
+		if (rcs[i] <= -2) {        /* no report: c[i] keeps its name */
 			snprintf(c[i].status, sizeof c[i].status, "failed");
 			snprintf(b[i].e.msg, sizeof b[i].e.msg, "its worker process died (%s)",
 				 rcs[i] < -2 ? strsignal(-2 - rcs[i]) : "no report");
-		}
+		} else if (b[i].cand.name[0])
+			c[i] = b[i].cand;  /* fitted, or failed with its status */
+		else                       /* not started (interrupted) */
+			snprintf(c[i].status, sizeof c[i].status, "not fitted");
 		if (rcs[i] != 0 && !d->proto.quiet && !lfi_interrupted(d->in))
 			fprintf(stderr, "diagnose: %s: %s\n", c[i].name, b[i].e.msg);
 	}
