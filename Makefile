@@ -161,6 +161,16 @@ FUZZ_CFLAGS = -std=gnu11 -g -O1 $(FUZZ_INC) $(FUZZ_SAN) -fsanitize=fuzzer-no-lin
 FUZZ_LIBS = $(LIBS_EDIT) $(LIBS_NUM) -lutil
 # fuzz_libs DIR: the three libraries as built in DIR
 fuzz_libs = $(1)/libbladeshell.a $(1)/libbladecore.a $(1)/liblfi.a
+# fuzz_lib_rules DIR: the three libraries of a fuzzing build in DIR from
+# its own objects
+define fuzz_lib_rules
+$(1)/libbladeshell.a: $$(SHELL_SRC:%.c=$(1)/%.o)
+	rm -f $$@; ar rcs $$@ $$^
+$(1)/libbladecore.a: $$(CORE_SRC:%.c=$(1)/%.o)
+	rm -f $$@; ar rcs $$@ $$^
+$(1)/liblfi.a: $$(LFI_SRC:%.c=$(1)/%.o)
+	rm -f $$@; ar rcs $$@ $$^
+endef
 
 fuzz-need-clang:
 	@[ -n "$(FUZZ_CC)" ] && command -v $(FUZZ_CC) >/dev/null 2>&1 || { echo "make fuzz: clang not found (FUZZ_CC=$(FUZZ_CC)); fuzzing needs clang with libFuzzer (Debian: clang libclang-rt-14-dev llvm, or ./configure --install-deps)" >&2; exit 1; }
@@ -169,12 +179,7 @@ fuzz-need-clang:
 $(FB)/%.o: %.c config.mk
 	@mkdir -p $(dir $@)
 	$(FUZZ_CC) $(FUZZ_CFLAGS) -MMD -MP -c -o $@ $<
-$(FB)/libbladeshell.a: $(SHELL_SRC:%.c=$(FB)/%.o)
-	rm -f $@; ar rcs $@ $^
-$(FB)/libbladecore.a: $(CORE_SRC:%.c=$(FB)/%.o)
-	rm -f $@; ar rcs $@ $^
-$(FB)/liblfi.a: $(LFI_SRC:%.c=$(FB)/%.o)
-	rm -f $@; ar rcs $@ $^
+$(eval $(call fuzz_lib_rules,$(FB)))
 $(FB)/fuzz_%: $(FB)/tests/fuzz/fuzz_%.o $(call fuzz_libs,$(FB))
 	$(FUZZ_CC) $(FUZZ_SAN) -fsanitize=fuzzer -o $@ $^ $(FUZZ_LIBS)
 
@@ -199,12 +204,7 @@ FA = $(B)/afl
 $(FA)/%.o: %.c config.mk
 	@mkdir -p $(dir $@)
 	AFL_USE_ASAN=1 afl-clang-fast -std=gnu11 -g -O1 $(FUZZ_INC) -MMD -MP -c -o $@ $<
-$(FA)/libbladeshell.a: $(SHELL_SRC:%.c=$(FA)/%.o)
-	rm -f $@; ar rcs $@ $^
-$(FA)/libbladecore.a: $(CORE_SRC:%.c=$(FA)/%.o)
-	rm -f $@; ar rcs $@ $^
-$(FA)/liblfi.a: $(LFI_SRC:%.c=$(FA)/%.o)
-	rm -f $@; ar rcs $@ $^
+$(eval $(call fuzz_lib_rules,$(FA)))
 $(FA)/fuzz_%: $(FA)/tests/fuzz/driver.o $(FA)/tests/fuzz/fuzz_%.o $(call fuzz_libs,$(FA))
 	AFL_USE_ASAN=1 afl-clang-fast -o $@ $^ $(FUZZ_LIBS)
 
@@ -219,12 +219,7 @@ FUZZ_COVFLAGS = -std=gnu11 -g -O0 $(FUZZ_INC) -fprofile-instr-generate -fcoverag
 $(FC)/%.o: %.c config.mk
 	@mkdir -p $(dir $@)
 	$(FUZZ_CC) $(FUZZ_COVFLAGS) -MMD -MP -c -o $@ $<
-$(FC)/libbladeshell.a: $(SHELL_SRC:%.c=$(FC)/%.o)
-	rm -f $@; ar rcs $@ $^
-$(FC)/libbladecore.a: $(CORE_SRC:%.c=$(FC)/%.o)
-	rm -f $@; ar rcs $@ $^
-$(FC)/liblfi.a: $(LFI_SRC:%.c=$(FC)/%.o)
-	rm -f $@; ar rcs $@ $^
+$(eval $(call fuzz_lib_rules,$(FC)))
 $(FC)/fuzz_%: $(FC)/tests/fuzz/driver.o $(FC)/tests/fuzz/fuzz_%.o $(call fuzz_libs,$(FC))
 	$(FUZZ_CC) -fprofile-instr-generate -o $@ $^ $(FUZZ_LIBS)
 
