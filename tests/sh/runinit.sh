@@ -95,3 +95,27 @@ bad 'excite none; run steady=1e-3' "key 'steady': the excitation has no period (
 bad 'run period=0.01' "key 'period': only goes with steady=" runinit-bad-period-alone
 bad 'run steady=1e-3 period=-1' "key 'period': got -1; must be > 0" runinit-bad-period
 bad 'run steady=1e-3 dt=0.002' "key 'steady': dt = 0.002 s gives fewer than 10 samples a period" runinit-bad-coarse-dt
+
+# steady=1e-5, the help's recommendation, stops on the couple at 140 Hz (the
+# sampling phase's jitter of the peak estimate once kept it going to the
+# 10 s limit) and its last period's peak is that of a run 4 s long (where
+# the transient has decayed below 1e-6) within 2e-5
+"$bin" -c "$couple; excite harmonic amplitude=15 frequency=140
+run name=s steady=1e-5 record={v2} quiet=yes
+puts [stat peak signal=v2 run=s last=[expr {1.0/140}]]
+run name=l duration=4 record={v2} quiet=yes
+puts [stat peak signal=v2 run=l from=3.99]" >"$tmp/out" 2>"$tmp/err"
+ps=$(sed -n 1p "$tmp/out"); pl=$(sed -n 2p "$tmp/out")
+if [ -n "$pl" ] && awk -v a="$ps" -v b="$pl" 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(d < 2e-5 * b) }'; then
+	pass runinit-steady-140hz
+else
+	fail runinit-steady-140hz "steady $ps, long $pl; $(head -c 300 "$tmp/err")"
+fi
+
+# stat last=S is the window [t_end - S, t_end]; with from= it is refused
+"$bin" -c "$couple; excite harmonic amplitude=15 frequency=140; run name=a duration=0.05 quiet=yes
+puts [expr {[stat peak signal=v2 last=0.01] == [stat peak signal=v2 from=0.04]}]
+puts [expr {[stat max signal=v2 last=0] == [stat max signal=v2 from=0.05]}]" >"$tmp/out" 2>"$tmp/err"
+if [ "$(tr '\n' ' ' <"$tmp/out")" = "1 1 " ]; then pass runinit-stat-last; else fail runinit-stat-last "$(cat "$tmp/out") $(head -c 300 "$tmp/err")"; fi
+bad 'stat peak signal=v2 last=0.001 from=0' "key 'last': last= goes without from= and to=" runinit-bad-last-from
+bad 'stat peak signal=v2 last=-1' "key 'last': got -1; must be a duration >= 0, s" runinit-bad-last-negative

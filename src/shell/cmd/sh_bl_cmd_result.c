@@ -36,10 +36,27 @@ static int pick_col(lfi_interp *in, lfi_keys *k, const char *key, const sh_run *
 	return -1;
 }
 
-static lfi_status window(lfi_interp *in, lfi_keys *k, double *from, double *to)
+/* The window [from, to] of from= and to=, or of last=S: the last S seconds
+ * of run r, [t_end - S, t_end] with t_end its last sample. */
+static lfi_status window(lfi_interp *in, lfi_keys *k, const sh_run *r, double *from, double *to)
 {
 	if (lfi_keys_double(in, k, "from", -INFINITY, from) || lfi_keys_double(in, k, "to", INFINITY, to))
 		return LFI_ERROR;
+	if (lfi_keys_has(k, "last")) {
+		double last;
+		if (lfi_keys_has(k, "from") || lfi_keys_has(k, "to")) {
+			lfi_keys_error(in, k, "last", "last= goes without from= and to=: it sets the window itself");
+			return LFI_ERROR;
+		}
+		if (lfi_keys_double(in, k, "last", 0, &last))
+			return LFI_ERROR;
+		if (!(last >= 0) || !isfinite(last)) {
+			lfi_keys_error(in, k, "last", "got %g; must be a duration >= 0, s", last);
+			return LFI_ERROR;
+		}
+		*to = r->nrows ? r->data[(r->nrows - 1) * (r->nsig + 1)] : 0;
+		*from = *to - last;
+	}
 	if (!(*from <= *to)) {
 		lfi_keys_error(in, k, "to", "to = %g is before from = %g", *to, *from);
 		return LFI_ERROR;
@@ -99,6 +116,7 @@ const lfi_keyspec sh_keys_stat[] = {
 	{ "signal", LFI_KEY_STRING, 1, NULL, "recorded signal name" },
 	{ "from", LFI_KEY_DOUBLE, 0, NULL, "start of the window, s" },
 	{ "to", LFI_KEY_DOUBLE, 0, NULL, "end of the window, s" },
+	{ "last", LFI_KEY_DOUBLE, 0, NULL, "the last S seconds of the run, instead of from= and to=" },
 	{ NULL, 0, 0, NULL, NULL }
 };
 
@@ -108,7 +126,7 @@ static lfi_status stat_common(lfi_interp *in, sh_session *s, lfi_keys *k, sh_run
 	const char *sig;
 	double from, to;
 	if (!(*r = pick_run(in, s, k)) || lfi_keys_string(in, k, "signal", NULL, &sig) ||
-	    (*c = pick_col(in, k, "signal", *r, sig)) < 0 || window(in, k, &from, &to))
+	    (*c = pick_col(in, k, "signal", *r, sig)) < 0 || window(in, k, *r, &from, &to))
 		return LFI_ERROR;
 	if (compute(*r, *c, from, to, v) == 0)
 		return window_rows(in, *r, from, to);
@@ -181,6 +199,7 @@ const lfi_keyspec sh_keys_table[] = {
 	{ "signals", LFI_KEY_STRING, 0, NULL, "list of recorded signals (default all)" },
 	{ "from", LFI_KEY_DOUBLE, 0, NULL, "start of the window, s" },
 	{ "to", LFI_KEY_DOUBLE, 0, NULL, "end of the window, s" },
+	{ "last", LFI_KEY_DOUBLE, 0, NULL, "the last S seconds of the run, instead of from= and to=" },
 	{ "out", LFI_KEY_STRING, 0, NULL, "- for standard output (default) or a file" },
 	{ NULL, 0, 0, NULL, NULL }
 };
@@ -234,11 +253,11 @@ lfi_status sh_cmd_table(lfi_interp *in, int argc, char **argv, void *client)
 	const char *out;
 	char err[600];
 	sh_run *r = pick_run(in, s, k);
-	if (!r || table_cols(in, k, r, &cols, &nc) || window(in, k, &from, &to) ||
+	if (!r || table_cols(in, k, r, &cols, &nc) || window(in, k, r, &from, &to) ||
 	    lfi_keys_string(in, k, "out", "-", &out))
 		goto done;
 	/* a window that misses the run would write a bare header: say so instead */
-	if ((lfi_keys_has(k, "from") || lfi_keys_has(k, "to")) && window_rows(in, r, from, to))
+	if ((lfi_keys_has(k, "from") || lfi_keys_has(k, "to") || lfi_keys_has(k, "last")) && window_rows(in, r, from, to))
 		goto done;
 	sh_afile *f = sh_afile_open(out, err, sizeof err);
 	if (!f) {

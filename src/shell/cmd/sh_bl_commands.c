@@ -158,7 +158,7 @@ const lfi_cmddef sh_bl_commands[] = {
 	  "kept). The periods taken and the last change go to standard error. The distance left to "
 	  "the steady state is about TOL times the decay time in periods (some 30 periods on the "
 	  "couple): steady=1e-5 gives the couple's peak within about 0.1 %. The peak of the last "
-	  "period: stat peak from=(t_end - T).\n\n"
+	  "period: stat peak signal=v2 last=T.\n\n"
 	  "  run name=fast duration=1 method=bs23 reduce=6 record={v2 slipB1}\n"
 	  "  run name=a duration=0.5; run name=b init=a steady=1e-5 record={v2}",
 	  sh_keys_run },
@@ -168,7 +168,7 @@ const lfi_cmddef sh_bl_commands[] = {
 	  sh_keys_table },
 	{ "stat", sh_cmd_stat, NULL, NULL, "stat peak|max|min|mean|rms|ptp|tpeak ?run=NAME? signal=NAME ?from=S? ?to=S?",
 	  "Returns one statistic of a recorded signal over the window [from, to]: peak is the largest "
-	  "absolute value, ptp the peak-to-peak range, tpeak the time of the peak.\n\n"
+	  "absolute value, ptp the peak-to-peak range, tpeak the time of the peak. last=S takes the last S seconds of the run, such as its last period.\n\n"
 	  "  puts \"peak_v2_m: [stat peak signal=v2 from=0.8]\"",
 	  sh_keys_stat },
 	{ "stats", sh_cmd_stats, NULL, NULL, "stats ?run=NAME? signal=NAME ?from=S? ?to=S?",
