@@ -48,7 +48,12 @@ typedef struct sh_run {
 	double *q_end;          /* 2 n_end values: q, then q' (NULL: none) */
 	int64_t n_end;          /* dofs of the stored state (0: none) */
 	double t_state;         /* time of the stored state, s */
+	char xname[16], xunit[16]; /* the first column ("": t in s; frc: f in Hz) */
 } sh_run;
+
+/* The first column's name and unit: t and s unless set. */
+static inline const char *sh_run_xname(const sh_run *r) { return r->xname[0] ? r->xname : "t"; }
+static inline const char *sh_run_xunit(const sh_run *r) { return r->xunit[0] ? r->xunit : "s"; }
 
 struct sh_session {
 	int nmat, nsec, nshr, nbld, nrun;

@@ -2,7 +2,11 @@
  *
  * The gnuplot script is self-contained (the data are an inline data block),
  * so the same text can be written to a file when gnuplot is missing. A PNG is
- * written to a temporary name and renamed when gnuplot has finished. */
+ * written to a temporary name and renamed when gnuplot has finished.
+ *
+ * A run with a "stable" column (an frc curve: 1 stable, 0 unstable, -1 not
+ * computed) and an unstable point draws each signal as two series: solid where the point is not
+ * unstable, dashed where it or a neighbour is (so the two meet). */
 #include "sh_bl.h"
 
 #include <errno.h>
@@ -66,18 +70,45 @@ static void gp_string(FILE *fp, const char *s)
 	fputc('"', fp);
 }
 
+/* The column of run's "stable" flags if one of its points is unstable (0),
+ * or -1. */
+static int stable_col(const sh_run *run)
+{
+	for (int i = 0; i < run->nsig; i++)
+		if (strcmp(run->sig[i].name, "stable") == 0)
+			for (long j = 0; j < run->nrows; j++)
+				if (run->data[j * (run->nsig + 1) + 1 + i] == 0)
+					return i;
+	return -1;
+}
+
+/* Row i of run is an unstable point (stable flag 0). */
+static int unstable_row(const sh_run *run, int sc, long i)
+{
+	return sc >= 0 && i >= 0 && i < run->nrows && run->data[i * (run->nsig + 1) + 1 + sc] == 0;
+}
+
+/* Run r's block: x, then per signal its value (with a stable column: its
+ * solid value, NaN at unstable points, and its dashed value, NaN away from
+ * them). */
 static void gp_data(FILE *fp, const plot_spec *p, int r)
 {
 	const sh_run *run = p->runs[r];
-	int w = run->nsig + 1;
+	int w = run->nsig + 1, sc = stable_col(run);
 	fprintf(fp, "$run%d << EOD\n", r);
 	for (long i = 0; i < run->nrows; i++) {
 		const double *row = run->data + i * w;
 		if (row[0] < p->from || row[0] > p->to)
 			continue;
+		int un = unstable_row(run, sc, i), near = un || unstable_row(run, sc, i - 1) || unstable_row(run, sc, i + 1);
 		fprintf(fp, "%.10g", row[0]);
-		for (int c = 0; c < p->nsig; c++)
-			fprintf(fp, " %.10g", row[1 + p->col[r * p->nsig + c]]);
+		for (int c = 0; c < p->nsig; c++) {
+			double y = row[1 + p->col[r * p->nsig + c]];
+			if (sc < 0)
+				fprintf(fp, " %.10g", y);
+			else
+				fprintf(fp, " %.10g %.10g", un ? NAN : y, near ? y : NAN);
+		}
 		fputc('\n', fp);
 	}
 	fprintf(fp, "EOD\n");
@@ -102,7 +133,7 @@ static void gp_script(FILE *fp, const plot_spec *p, const char *terminal, const 
 	const char *u0 = r0->sig[p->col[0]].unit, *u1 = NULL;
 	for (int r = 0; r < p->nruns; r++)
 		gp_data(fp, p, r);
-	fprintf(fp, "set terminal %s\n", terminal);
+	fprintf(fp, "set terminal %s\nset termoption noenhanced\n", terminal);
 	if (output) {
 		fprintf(fp, "set output ");
 		gp_string(fp, output);
@@ -110,7 +141,8 @@ static void gp_script(FILE *fp, const plot_spec *p, const char *terminal, const 
 	}
 	fprintf(fp, "set title ");
 	gp_string(fp, p->title);
-	fprintf(fp, "\nset xlabel \"t (s)\"\nset grid\nset key outside bottom center horizontal\n");
+	fprintf(fp, "\nset xlabel \"%s (%s)\"\nset grid\nset key outside bottom center horizontal\n", sh_run_xname(r0),
+		sh_run_xunit(r0));
 	for (int c = 0; c < p->nsig; c++) {
 		const char *u = r0->sig[p->col[c]].unit;
 		if (strcmp(u, u0) != 0 && !u1)
@@ -131,9 +163,13 @@ static void gp_script(FILE *fp, const plot_spec *p, const char *terminal, const 
 			char t[200];
 			snprintf(t, sizeof t, "%s%s%s (%s)", p->nruns > 1 ? p->runs[r]->name : "",
 				 p->nruns > 1 ? " " : "", p->sig[c], u);
-			fprintf(fp, "%s$run%d using 1:%d with lines %s title ", r || c ? ", " : "", r, c + 2,
-				strcmp(u, u0) ? "axes x1y2" : "axes x1y1");
+			int sc = stable_col(p->runs[r]), yc = sc < 0 ? c + 2 : 2 * c + 2;
+			fprintf(fp, "%s$run%d using 1:%d with lines lc %d %s title ", r || c ? ", " : "", r, yc,
+				r * p->nsig + c + 1, strcmp(u, u0) ? "axes x1y2" : "axes x1y1");
 			gp_string(fp, t);
+			if (sc >= 0)
+				fprintf(fp, ", $run%d using 1:%d with lines lc %d dt 2 %s title \"(unstable)\"", r,
+					yc + 1, r * p->nsig + c + 1, strcmp(u, u0) ? "axes x1y2" : "axes x1y1");
 		}
 	fprintf(fp, "\n");
 	if (output)
@@ -177,6 +213,13 @@ static lfi_status plot_runs(lfi_interp *in, sh_session *s, lfi_keys *k, plot_spe
 		}
 	p->nruns = n;
 	lfi_list_free(names, n);
+	for (int i = 1; i < n; i++)
+		if (strcmp(sh_run_xname(p->runs[i]), sh_run_xname(p->runs[0])) != 0) {
+			lfi_keys_error(in, k, "run", "runs %s and %s have different first columns (%s, %s): they "
+				       "cannot share an x axis", p->runs[0]->name, p->runs[i]->name,
+				       sh_run_xname(p->runs[0]), sh_run_xname(p->runs[i]));
+			return LFI_ERROR;
+		}
 	return LFI_OK;
 oom:
 	lfi_error(in, "out of memory");

@@ -148,7 +148,7 @@ int sh_run_write(sh_afile *f, const sh_run *r, const int *cols, int ncols, doubl
 	FILE *fp = f->fp;
 	if (!cols)
 		ncols = r->nsig;
-	fprintf(fp, "# t/s");
+	fprintf(fp, "# %s/%s", sh_run_xname(r), sh_run_xunit(r));
 	for (int c = 0; c < ncols; c++)
 		header_word(fp, &r->sig[col_at(cols, c)]);
 	fputc('\n', fp);

@@ -218,6 +218,8 @@ lfi_status sh_cmd_frc(lfi_interp *in, int argc, char **argv, void *client)
 	    lfi_keys_string(in, k, "out", "none", &out))
 		goto done;
 	snprintf(r->name, sizeof r->name, "%s", nm);
+	snprintf(r->xname, sizeof r->xname, "f");
+	snprintf(r->xunit, sizeof r->xunit, "Hz");
 	if (sh_hb_prepare(in, s, k, &u))
 		goto done;
 	rc = frc_run(in, s, k, &u, r, out);
