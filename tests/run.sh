@@ -103,9 +103,22 @@ done
 # Script cases: NAME.bsh run by bladesh, or NAME.sh run by sh with $BLADESH
 # naming the binary, in the case's own directory so file names in messages
 # are short. Optional NAME.args, NAME.stdin; checked against NAME.out (stdout),
-# NAME.err (stderr) and NAME.status (exit status, 0 when absent).
+# NAME.err (stderr) and NAME.status (exit status, 0 when absent). Where the
+# digits depend on round-off (a diverging run, whose time of crossing a
+# bound moves with the BLAS used for the damping's eigenproblem),
+# NAME.outpat / NAME.errpat replace NAME.out / NAME.err: one extended
+# regular expression per line, which the same line of the output must match
+# whole, and as many lines.
 #   golden tests    tests/golden/NAME.bsh         (scripts and their output)
 #   bad input       tests/bad-input/NAME.{bsh,sh} (each bad input, its error)
+# pat_lines PATTERNS FILE: each line of FILE matches the same line of
+# PATTERNS (an ERE, whole line), and there are as many; else prints the first
+# line that does not
+pat_lines() {
+	awk 'NR == FNR { p[FNR] = $0; np = FNR; next }
+	     { n++; if (n > np || $0 !~ ("^" p[n] "$")) { print "line " n ": " $0; bad = 1; exit } }
+	     END { if (!bad && n != np) { print n " lines, want " np; bad = 1 } exit bad }' "$1" "$2"
+}
 # run_cases DIR PREFIX
 run_cases() {
 	cd "$top/$1" || exit 1
@@ -132,6 +145,10 @@ run_cases() {
 		if [ -f "$name.err" ] && ! cmp -s "$log/g.err" "$name.err"; then
 			why="$why${why:+; }stderr differs: $(diff "$name.err" "$log/g.err" | head -n 6 | tr '\n' '|')"
 		fi
+		for p in out err; do
+			[ -f "$name.${p}pat" ] || continue
+			bad=$(pat_lines "$name.${p}pat" "$log/g.$p") || why="$why${why:+; }std$p does not match $name.${p}pat: $bad"
+		done
 		if [ -z "$why" ]; then
 			passed=$((passed + 1))
 		else
