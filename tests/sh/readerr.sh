@@ -36,14 +36,14 @@ else
 fi
 if [ -n "$as" ]; then
 	# shellcheck disable=SC2086
-	expect record-no-permission out "$tmp/rec.dat:0: cannot read: Permission denied" $as "$bin" -c "$record"
+	expect record-no-permission out "$tmp/rec.dat: cannot read: Permission denied" $as "$bin" -c "$record"
 	# shellcheck disable=SC2086
 	expect table-no-permission out "cannot read '$tmp/tab.dat': Permission denied" $as "$bin" -c "$table"
 fi
 chmod 644 rec.dat tab.dat
 
 mkdir dir.dat
-expect record-directory out "dir.dat:0: cannot read: Is a directory" "$bin" -c "reference; record rig file=dir.dat map={v_shroud2 v2}"
+expect record-directory out "dir.dat: cannot read: Is a directory" "$bin" -c "reference; record rig file=dir.dat map={v_shroud2 v2}"
 expect table-directory out "cannot read 'dir.dat': Is a directory" "$bin" -c "reference; excite table file=dir.dat"
 
 cp rec.dat rec0.dat

@@ -100,7 +100,8 @@ static void test_bad(void)
 	bad("empty.csv", "# t,v2,v1\n0,1,2\n1,,2\n", "3: column 2 (v2) is empty", NULL);
 	bad("backwards.dat", "# t x\n0 1\n1 1\n0.5 1\n", "4: time t = 0.5 is not after 1 (line 3)", NULL);
 	bad("repeat.dat", "# t x\n0 1\n1 1\n1 1\n", "4: time t = 1 is not after 1", NULL);
-	bad("noheader.dat", "0 1\n1 2\n", "1: data before any '#' header line", NULL);
+	bad("noheader.dat", "0 1\n1 2\n", "1: data before any header line", NULL);
+	bad("twonames.csv", "t,v2\nx,y\n0,1\n", "2: column 1 (t): 'x' is not a number", NULL);
 	bad("nodata.dat", "# t x\n\n", "2: no data lines", NULL);
 	snprintf(buf, sizeof buf, "%s0 1\n1 1\n2 1\n", h);
 	bad("few.dat", buf, "4: 3 samples: too few, at least 8 needed", NULL);
@@ -122,7 +123,23 @@ static void test_bad(void)
 	      "nonuniform-error");
 	bl_record_free(r);
 	r = bl_record_read("/nonexistent/x.dat", NULL, &e);
-	CHECK(!r && strstr(e.msg, "/nonexistent/x.dat:0: cannot read"), "missing-file");
+	CHECK(!r && strstr(e.msg, "/nonexistent/x.dat: cannot read"), "missing-file");
+}
+
+/* A CSV header without '#' (pandas, MATLAB), with a byte-order mark and
+ * quoted names, and a '#' comment after it: the names, the samples. */
+static void test_plain_header(void)
+{
+	const char *files[2] = { "t,v2/m\n0,1\n0.5,2\n1,3\n1.5,4\n2,5\n2.5,6\n3,7\n3.5,8\n",
+				 "\xEF\xBB\xBF\"t\",\"v2/m\"\n# a comment\n0,1\n0.5,2\n1,3\n1.5,4\n2,5\n2.5,6\n3,7\n3.5,8\n" };
+	for (int k = 0; k < 2; k++) {
+		bl_err e = { "" };
+		bl_record *r = bl_record_read(put(k ? "bom.csv" : "plain.csv", files[k]), NULL, &e);
+		tlib_check(r && r->ncol == 2 && strcmp(r->name[0], "t") == 0 && strcmp(r->name[1], "v2") == 0 &&
+			   strcmp(r->unit[1], "m") == 0 && r->n == 8 && r->col[1][7] == 8 && r->col[0][7] == 3.5 &&
+			   r->header_line == 1, k ? "plain-header-bom-quoted" : "plain-header", "%s", r ? "" : e.msg);
+		bl_record_free(r);
+	}
 }
 
 static void test_noise(void)
@@ -156,6 +173,7 @@ int main(void)
 	}
 	test_good();
 	test_bad();
+	test_plain_header();
 	test_noise();
 	char cmd[400];
 	snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);

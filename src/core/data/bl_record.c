@@ -89,6 +89,11 @@ static int set_header(bl_record *r, char **w, int n, bl_err *e)
 	if (!r->name || !r->unit || !r->col)
 		return bl_fail(e, "%s: out of memory", r->path);
 	for (int c = 0; c < n; c++) {
+		size_t wl = strlen(w[c]);
+		if (wl >= 2 && w[c][0] == '"' && w[c][wl - 1] == '"') {   /* a quoted CSV name */
+			w[c][wl - 1] = '\0';
+			w[c]++;
+		}
 		char *slash = strchr(w[c], '/');
 		size_t len = slash ? (size_t)(slash - w[c]) : strlen(w[c]);
 		r->name[c] = strndup(w[c], len);
@@ -195,13 +200,31 @@ static int find_time(bl_record *r, const bl_record_opts *o, bl_err *e)
 	return 0;
 }
 
-/* A comment line before the data: the last one is the header. */
-static int keep_header(bl_record *r, const char *p, long line, char **hdr, long *hdr_line, bl_err *e)
+/* A line of names ("t,v2", as pandas and MATLAB write a CSV header): every
+ * field a word that is not a number. */
+static int names_line(const char *p)
+{
+	char *s = strdup(p), *f[BL_RECORD_MAXF + 1];
+	if (!s)
+		return 0;
+	int n = split_fields(s, strchr(s, ',') != NULL, f, BL_RECORD_MAXF), words = n >= 1 && n <= BL_RECORD_MAXF;
+	for (int c = 0; words && c < n; c++) {
+		char *end;
+		(void)strtod(f[c], &end);
+		words = *f[c] && end == f[c];   /* not even a number's start */
+	}
+	free(s);
+	return words;
+}
+
+/* A comment line before the data (the last one is the header), or, with
+ * plain = 1, a line of names without '#' (it is the header). */
+static int keep_header(bl_record *r, const char *p, int plain, long line, char **hdr, long *hdr_line, bl_err *e)
 {
 	if (r->col)
 		return 0;
 	free(*hdr);
-	if (!(*hdr = strdup(p + 1)))
+	if (!(*hdr = strdup(plain ? p : p + 1)))
 		return bl_fail(e, "%s: out of memory", r->path);
 	*hdr_line = line;
 	return 0;
@@ -213,8 +236,8 @@ static int start_data(bl_record *r, const bl_record_opts *o, char *hdr, long hdr
 		      long line, char **f, int maxf, int *csv, bl_err *e)
 {
 	if (!hdr)
-		return bl_fail(e, "%s:%ld: data before any '#' header line: expected a header naming the columns, "
-			       "such as '# t/s v2/m'", r->path, line);
+		return bl_fail(e, "%s:%ld: data before any header line: expected a header naming the columns, "
+			       "such as '# t/s v2/m' or 't,v2'", r->path, line);
 	r->header_line = hdr_line;
 	*csv = strchr(p, ',') != NULL;
 	int nh = split_fields(hdr, strchr(hdr, ',') != NULL, f, maxf);
@@ -245,7 +268,7 @@ static int read_lines(bl_record *r, FILE *fp, const bl_record_opts *o, double fs
 	char *buf = NULL, *hdr = NULL;
 	size_t bufsz = 0;
 	long line = 0, cap = 0, hdr_line = 0;
-	int rc = -1, maxf = BL_RECORD_MAXF, csv = 0;
+	int rc = -1, maxf = BL_RECORD_MAXF, csv = 0, plain = 0;   /* plain: a names line was the header */
 	char **f = malloc((size_t)(maxf + 1) * sizeof *f);
 	if (!f)
 		return bl_fail(e, "%s: out of memory", r->path);
@@ -265,8 +288,15 @@ static int read_lines(bl_record *r, FILE *fp, const bl_record_opts *o, double fs
 			p++;
 		if (!*p)
 			continue;
-		if (*p == '#') {
-			if (keep_header(r, p, line, &hdr, &hdr_line, e))
+		if (line == 1 && strncmp(p, "\xEF\xBB\xBF", 3) == 0)   /* a UTF-8 byte-order mark */
+			p += 3;
+		if (*p == '#') {   /* after a names line, a comment */
+			if (!plain && keep_header(r, p, 0, line, &hdr, &hdr_line, e))
+				goto out;
+			continue;
+		}
+		if (!r->col && !plain && (plain = names_line(p))) {
+			if (keep_header(r, p, 1, line, &hdr, &hdr_line, e))
 				goto out;
 			continue;
 		}
@@ -327,7 +357,7 @@ bl_record *bl_record_read_stream(FILE *fp, const char *path, const bl_record_opt
 	}
 	bl_fstamp st;
 	if (bl_fstamp_take(fp, &st)) {
-		bl_fail(e, "%s:0: cannot read: %s", path, strerror(errno));
+		bl_fail(e, "%s: cannot read: %s", path, strerror(errno));
 		return NULL;
 	}
 	bl_record *r = record_new(path, e);
@@ -349,12 +379,12 @@ bl_record *bl_record_read(const char *path, const bl_record_opts *o, bl_err *e)
 	bl_fstamp st;
 	FILE *fp = bl_fstamp_open(path, &st);
 	if (!fp) {
-		bl_fail(e, "%s:0: cannot read: %s", path, strerror(errno));
+		bl_fail(e, "%s: cannot read: %s", path, strerror(errno));
 		return NULL;
 	}
 	bl_record *r = bl_record_read_stream(fp, path, o, e);
 	if (fclose(fp) != 0 && r) {
-		bl_fail(e, "%s:0: cannot read: %s", path, strerror(errno));
+		bl_fail(e, "%s: cannot read: %s", path, strerror(errno));
 		bl_record_free(r);
 		return NULL;
 	}

@@ -6,7 +6,10 @@
  * comments, except the last of them, which is the header: its words (split
  * at blanks and commas) name the columns, each optionally with a unit as
  * name/unit ("# t/s v2/m"). Blank lines and '#' lines after the data starts
- * are skipped. Time is the first column or the one named by the caller and
+ * are skipped. Instead of a '#' header, the first line that is not a comment
+ * may name the columns without '#' ("t,v2", as pandas and MATLAB write CSV;
+ * every field a word, not a number; quotes around a name are dropped); a
+ * UTF-8 byte-order mark at the start is skipped. Time is the first column or the one named by the caller and
  * must increase strictly. Every error reads "FILE:LINE: what is wrong",
  * followed by what was expected.
  */

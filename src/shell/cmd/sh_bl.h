@@ -126,6 +126,16 @@ void sh_afile_abort(sh_afile *f);
 /* Writes a run's table (t and the signals cols[0..ncols-1], or all of them
  * when cols is NULL; rows with t in [from, to]). 0, or -1 on a write error. */
 int sh_run_write(sh_afile *f, const sh_run *r, const int *cols, int ncols, double from, double to);
+/* Table formats (sh_bl_table_fmt.c): bladesh's text, CSV, TSV, NumPy's .npy;
+ * the order of the format= key's choices. */
+typedef enum { SH_FMT_TEXT, SH_FMT_CSV, SH_FMT_TSV, SH_FMT_NPY, SH_FMT_N } sh_table_fmt;
+#define SH_FMT_CHOICES "text|csv|tsv|npy"
+/* The format of format= (default from out='s extension: .csv, .tsv, .npy,
+ * else text); npy to standard output is refused. */
+lfi_status sh_table_format(lfi_interp *in, lfi_keys *k, const char *out, sh_table_fmt *fmt);
+/* sh_run_write in format fmt. */
+int sh_run_write_as(sh_afile *f, const sh_run *r, const int *cols, int ncols, double from, double to,
+		    sh_table_fmt fmt);
 /* Ends an atomic write: aborts it if bad (error "cannot write PATH"), else
  * commits it (renames into place); the error names the file. Frees f. */
 lfi_status sh_afile_done(lfi_interp *in, sh_afile *f, int bad, const char *path);

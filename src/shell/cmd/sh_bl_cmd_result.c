@@ -201,6 +201,7 @@ const lfi_keyspec sh_keys_table[] = {
 	{ "to", LFI_KEY_DOUBLE, 0, NULL, "end of the window, s" },
 	{ "last", LFI_KEY_DOUBLE, 0, NULL, "the last S seconds of the run, instead of from= and to=" },
 	{ "out", LFI_KEY_STRING, 0, NULL, "- for standard output (default) or a file" },
+	{ "format", LFI_KEY_ENUM, 0, SH_FMT_CHOICES, "text (default), csv, tsv or npy; default from out='s extension" },
 	{ NULL, 0, 0, NULL, NULL }
 };
 
@@ -252,9 +253,10 @@ lfi_status sh_cmd_table(lfi_interp *in, int argc, char **argv, void *client)
 	double from, to;
 	const char *out;
 	char err[600];
+	sh_table_fmt fmt;
 	sh_run *r = pick_run(in, s, k);
 	if (!r || table_cols(in, k, r, &cols, &nc) || window(in, k, r, &from, &to) ||
-	    lfi_keys_string(in, k, "out", "-", &out))
+	    lfi_keys_string(in, k, "out", "-", &out) || sh_table_format(in, k, out, &fmt))
 		goto done;
 	/* a window that misses the run would write a bare header: say so instead */
 	if ((lfi_keys_has(k, "from") || lfi_keys_has(k, "to") || lfi_keys_has(k, "last")) && window_rows(in, r, from, to))
@@ -264,7 +266,7 @@ lfi_status sh_cmd_table(lfi_interp *in, int argc, char **argv, void *client)
 		lfi_keys_error(in, k, "out", "%s", err);
 		goto done;
 	}
-	if (sh_afile_done(in, f, sh_run_write(f, r, cols, nc, from, to), out))
+	if (sh_afile_done(in, f, sh_run_write_as(f, r, cols, nc, from, to, fmt), out))
 		goto done;
 	lfi_set_result(in, "");
 	st = LFI_OK;
