@@ -142,23 +142,36 @@ typedef struct bl_hb_floquet_res {
  * bl_hb_hill.c), multipliers exp(lambda / f). want_mult: fill r->mult. */
 int bl_hb_floquet(bl_hb *hb, const double *x, int want_mult, bl_hb_floquet_res *r, bl_err *e);
 
-/* ---- continuation in frequency (bl_hb_frc.c) ---- */
+/* ---- continuation in frequency or a parameter (bl_hb_frc.c, on bl_cont.h) ---- */
 typedef struct bl_hb_point {
 	double f;               /* Hz */
 	const double *x;        /* condensed solution */
 	int iters;              /* corrector iterations */
 	double resid;
+	double p;               /* the continuation parameter (f when continuing in frequency) */
 } bl_hb_point;
 /* Called at each point; nonzero stops the continuation (kept so far). */
 typedef int (*bl_hb_point_fn)(void *ctx, bl_hb *hb, const bl_hb_point *p);
+typedef int (*bl_hb_param_fn)(void *ctx, bl_hb *hb, double p, bl_err *e);
 
 typedef struct bl_hb_frc_opts {
-	double from, to;        /* Hz; either direction */
+	double from, to;        /* Hz (or the units of param); either direction */
 	double ds;              /* first arclength step (scaled units; 0: default) */
 	double ds_min, ds_max;  /* 0: defaults */
 	int iter_want;          /* corrector iterations aimed at (default 4) */
 	int max_points;         /* default 10000 */
 	bl_hb_opts newton;
+	/* The parameter continued: NULL, the frequency f (from, to in Hz); else
+	 * param(param_ctx, hb, p, e) moves the problem to p at the current
+	 * frequency (a model parameter: the system rebuilt at p and swapped in by
+	 * bl_hb_set_system), 0 or -1 with e set; from, to are in its units.
+	 * R_p by central differences at fixed x that stay >= param_min (default
+	 * -INFINITY); the predictor may ask for p beyond the range end, clamped
+	 * to param_min. pname, punit name it in messages ("pull", "N"). */
+	bl_hb_param_fn param;
+	void *param_ctx;
+	double param_min;
+	const char *pname, *punit;
 } bl_hb_frc_opts;
 
 typedef struct bl_hb_frc_res {
@@ -167,20 +180,30 @@ typedef struct bl_hb_frc_res {
 	int turning;            /* turning points passed (df/ds changed sign) */
 	int passes;             /* 2: the curve was continued from both ends (bl_hb_frc_both.c) */
 	int gap;                /* the two passes did not meet: no curve between */
-	double gap_from, gap_to;/* the first pass's last f and the second's, Hz */
+	double gap_from, gap_to;/* the first pass's last p and the second's (Hz in frequency) */
 	int interrupted;
 } bl_hb_frc_res;
 
 void bl_hb_frc_opts_default(bl_hb_frc_opts *o);
-/* Pseudo-arclength continuation of R(x, f) = 0 from o->from to o->to (the
- * first point solved by Newton from the linear solution). Scaled unknowns
- * (x / x_ref, f / f_ref); predictor along the tangent (null vector of
- * [R_x R_f], R_f by central differences in f), corrector Newton on R = 0
+/* Pseudo-arclength continuation (bl_cont.h) of R(x, p) = 0, p the frequency
+ * f or o->param, from o->from to o->to (the first point solved by Newton from
+ * the linear solution). Scaled unknowns (x / x_ref, p / p_ref); predictor
+ * along the tangent (null vector of [R_x R_p], R_p: bl_hb_frc.c), corrector Newton on R = 0
  * with t . (y - y_pred) = 0, step grown or cut from the iterations. -1 on
- * failure (e: frequency, residual, step); the points so far were given to
+ * failure (e: the parameter, residual, step); the points so far were given to
  * fn. Two passes if the first stops at a corner of the curve: from `to`
  * backwards, to meet it (bl_hb_frc_both.c; res->passes, res->gap). */
 int bl_hb_frc(bl_hb *hb, const bl_hb_frc_opts *o, bl_hb_point_fn fn, void *ctx, bl_hb_frc_res *res,
 	      bl_err *e);
+
+/* Swaps s in for the problem's system (kept by pointer: s must outlive hb;
+ * the old one may then be freed) and condenses at the current frequency.
+ * s must have the structure of the old one: the same dofs, contacts on the
+ * same dofs, harmonic forces on the same dofs (bl_hb_set_system.c checks
+ * and names the difference); M, B, G, K, the normal forces, the laws, the
+ * arms and the amplitudes may differ. The phase rule is kept (set it again
+ * before, e.g. for a new speed). -1 with hb unchanged if refused, or (e
+ * set) if the condensation fails. */
+int bl_hb_set_system(bl_hb *hb, const bl_system *s, bl_err *e);
 
 #endif

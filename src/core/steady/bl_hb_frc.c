@@ -1,38 +1,27 @@
-/* bl_hb_frc.c: pseudo-arclength continuation of R(x, f) = 0 in the
- * excitation frequency f.
+/* bl_hb_frc.c: the harmonic balance R(x, p) = 0 as a problem of the
+ * continuation core (bl_cont.c), p the excitation frequency f or a
+ * parameter moved by a callback (bl_hb_frc_opts.param).
  *
- * Scaled unknowns y = (x / x_s, f / f_s), x_s = ||x|| at the first point,
- * f_s = |to - from|, so that a step ds weighs amplitude and frequency
- * alike. Predictor: y_p = y_k + ds t_k, t_k the unit tangent, the null
- * vector of [R_x x_s, R_f f_s] from the bordered system [[R_x x_s, R_f f_s];
- * [t_{k-1}^T]] t = [0; 1] (oriented along t_{k-1}, so the curve is followed
- * through turning points, where f runs backwards). Corrector: Newton on R =
- * 0 with t_k . (y - y_p) = 0 (the hyperplane through the prediction),
- * the bordered matrix again. R_f by central differences in f (a
- * condensation at f +- delta; R_x is analytic). The step is scaled by
- * iter_want / iterations (between 1/2 and 2) and halved after a failure
- * or when the corrector moved by more than FRC_DIST_MAX ds from the
- * prediction (it would have jumped to another part of the curve: across
- * the narrow resonance peak, the hyperplane meets both flanks);
- * the last point is solved at f = to exactly. At ds < 2 ds_min a corner is
- * accepted (the corrector may then move by FRC_CORNER_DIST); a pass stops
- * after FRC_MAX_CORNERS corners, FRC_MAX_ROUGH results at the residual's
- * floor or max_points points (bl_hb_frc_both.c then runs from the other
- * end). */
+ * R_p. In the frequency: the linear part from d Dc / df and d F_eq / df by
+ * central differences (two condensations at f +- FRC_DF_REL f, refreshed
+ * on a corrector's first iteration: they vary slowly with f, and a
+ * corrector's iterations stay within its step), the friction part exactly:
+ * it depends on f through the velocities only, v = W nabla x, so dR_fric /
+ * df = (2 pi / W) J_fric x, J_fric x = J x - (R_lin + F_eq). In another
+ * parameter: central differences of R at fixed x, at p +- FRC_DP_REL
+ * max(|p|, |to - from|) (one-sided above param_min), at every evaluation
+ * (the problem moves by param(); exact to round-off where R is affine in
+ * p, as in the amplitude). The points go to the caller's bl_hb_point_fn
+ * with hb at the point's parameter.
+ */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include "bl_cont.h"
 #include "steady/bl_hb_priv.h"
 
 #define FRC_DF_REL 1e-6      /* central-difference step in f, relative */
-#define FRC_COS_MIN 0.7      /* cosine of the largest turn of the tangent in a step */
-#define FRC_DIST_MAX 0.5     /* largest corrector move, relative to the step ds */
-#define FRC_CORNER_DIST 0.01 /* largest corrector move at a corner (ds < 2 ds_min) */
-#define FRC_MAX_CORNERS 12   /* corners accepted in a pass before it stops (a random walk) */
-#define FRC_MAX_ROUGH 40     /* floor results in a pass before it stops (a crawl) */
-#define FRC_FLOOR 100        /* a stalled corrector is accepted below FRC_FLOOR tol */
-#define FRC_HOPELESS_IT 5    /* a corrector still above FRC_HOPELESS tol after so many */
-#define FRC_HOPELESS 1000    /* iterations gives up (the step is halved) */
+#define FRC_DP_REL 1e-6      /* central-difference step in another parameter, relative */
 
 void bl_hb_frc_opts_default(bl_hb_frc_opts *o)
 {
@@ -44,327 +33,149 @@ void bl_hb_frc_opts_default(bl_hb_frc_opts *o)
 	o->max_points = 10000;
 	bl_hb_opts_default(&o->newton);
 	o->newton.max_iter = 12;
+	o->param_min = -INFINITY;
+	o->pname = "p";
+	o->punit = "1";
 }
 
-typedef struct frc_ws {
+typedef struct frc_prob {
+	bl_hb *hb;
+	const bl_hb_frc_opts *o;
+	bl_hb_point_fn fn;
+	void *ctx;
 	int64_t m;
-	double xs, fs;
-	double *r, *rp, *J, *A, *b, *t, *tn, *xp, *xk, *yo;
+	double *rl;             /* m: scratch */
 	double complex *dDc;    /* d Dc / df, (H+1) nc^2 */
 	double *dFeq;           /* d F_eq / df, m */
-	int corners;            /* corners accepted in this pass */
-	int rough;              /* corrector results taken at the floor (best iterate) in this pass */
-	int a_valid;            /* A holds the bordered matrix at the corrector's converged point */
-} frc_ws;
+	double p;               /* where hb is (param only) */
+} frc_prob;
 
-static double nrm(const double *v, int64_t m)
+int hb_frc_goto(bl_hb *hb, const bl_hb_frc_opts *o, double p, bl_err *e)
 {
-	double s = 0;
-	for (int64_t k = 0; k < m; k++)
-		s += v[k] * v[k];
-	return sqrt(s);
+	return o->param ? o->param(o->param_ctx, hb, p, e) : bl_hb_set_freq(hb, p, e);
 }
 
-/* d Dc / df and d F_eq / df by central differences at f into w->dDc,
- * w->dFeq (two condensations); hb is left at f + df */
-static int frc_lin_deriv(bl_hb *hb, frc_ws *w, double f, bl_err *e)
+static int frc_move(frc_prob *q, double p, bl_err *e)
 {
-	int64_t nd = (int64_t)(hb->H + 1) * hb->nc * hb->nc, nf = w->m;
-	double df = FRC_DF_REL * f;
-	if (bl_hb_set_freq(hb, f - df, e))
+	if (p == q->p)
+		return 0;
+	q->p = NAN;
+	if (q->o->param(q->o->param_ctx, q->hb, p, e))
 		return -1;
-	memcpy(w->dDc, hb->Dcz, (size_t)nd * sizeof *w->dDc);
-	memcpy(w->dFeq, hb->Feq, (size_t)nf * sizeof *w->dFeq);
-	if (bl_hb_set_freq(hb, f + df, e))
-		return -1;
-	for (int64_t k = 0; k < nd; k++)
-		w->dDc[k] = (hb->Dcz[k] - w->dDc[k]) / (2 * df);
-	for (int64_t k = 0; k < nf; k++)
-		w->dFeq[k] = (hb->Feq[k] - w->dFeq[k]) / (2 * df);
+	q->p = p;
 	return 0;
 }
 
-/* R at (x, f) into w->r, the bordered matrix [[J xs, R_f fs]; [t^T]] into A.
- * R_f: the linear part from d Dc / df and d F_eq / df (refreshed at f when
- * fresh, else those of the last fresh call: they vary slowly with f, and
- * a corrector's iterations stay within its step), the friction part
- * exactly: it depends on f through the velocities only, v = W nabla x, so
- * dR_fric/df = (2 pi / W) J_fric x, J_fric x = J x - (R_lin + F_eq). */
-static int frc_matrix(bl_hb *hb, frc_ws *w, const double *x, double f, const double *t, int fresh, bl_err *e)
+/* d Dc / df and d F_eq / df by central differences at f (two condensations) */
+static int frc_lin_deriv(frc_prob *q, double f, bl_err *e)
 {
-	int64_t m = w->m, m1 = m + 1;
-	if (fresh && frc_lin_deriv(hb, w, f, e))
+	bl_hb *hb = q->hb;
+	int64_t nd = (int64_t)(hb->H + 1) * hb->nc * hb->nc, nf = q->m;
+	double df = FRC_DF_REL * f;
+	if (bl_hb_set_freq(hb, f - df, e))
 		return -1;
-	hb_lin_apply(hb, w->dDc, w->dFeq, x, w->rp);
-	for (int64_t i = 0; i < m; i++)
-		w->A[i + m * m1] = w->rp[i] * w->fs;
+	memcpy(q->dDc, hb->Dcz, (size_t)nd * sizeof *q->dDc);
+	memcpy(q->dFeq, hb->Feq, (size_t)nf * sizeof *q->dFeq);
+	if (bl_hb_set_freq(hb, f + df, e))
+		return -1;
+	for (int64_t k = 0; k < nd; k++)
+		q->dDc[k] = (hb->Dcz[k] - q->dDc[k]) / (2 * df);
+	for (int64_t k = 0; k < nf; k++)
+		q->dFeq[k] = (hb->Feq[k] - q->dFeq[k]) / (2 * df);
+	return 0;
+}
+
+static int frc_eval_freq(frc_prob *q, const double *x, double f, int fresh, double *r, double *J, double *Rp,
+			 bl_err *e)
+{
+	bl_hb *hb = q->hb;
+	int64_t m = q->m;
+	if (fresh && frc_lin_deriv(q, f, e))
+		return -1;
+	hb_lin_apply(hb, q->dDc, q->dFeq, x, Rp);
 	if (bl_hb_set_freq(hb, f, e))
 		return -1;
 	hb->lam = 0;
-	bl_hb_residual(hb, x, w->rp, NULL);
+	bl_hb_residual(hb, x, q->rl, NULL);
 	hb->lam = 1;
-	if (bl_hb_residual(hb, x, w->r, w->J))
+	if (bl_hb_residual(hb, x, r, J))
 		return -1;
 	for (int64_t i = 0; i < m; i++) {
 		double jx = 0;
 		for (int64_t j = 0; j < m; j++)
-			jx += w->J[i + j * m] * x[j];
-		w->A[i + m * m1] += 2 * M_PI / hb->W * (jx - (w->rp[i] + hb->Feq[i])) * w->fs;
+			jx += J[i + j * m] * x[j];
+		Rp[i] += 2 * M_PI / hb->W * (jx - (q->rl[i] + hb->Feq[i]));
 	}
-	for (int64_t j = 0; j < m; j++)
-		for (int64_t i = 0; i < m; i++)
-			w->A[i + j * m1] = w->J[i + j * m] * w->xs;
-	for (int64_t j = 0; j <= m; j++)
-		w->A[m + j * m1] = t[j];
 	return 0;
 }
 
-/* unit tangent at (x, f) into w->tn, oriented along t */
-static int frc_tangent(bl_hb *hb, frc_ws *w, const double *x, double f, const double *t, int fresh, bl_err *e)
+static int frc_eval_param(frc_prob *q, const double *x, double p, double *r, double *J, double *Rp, bl_err *e)
 {
-	int64_t m = w->m;
-	int reuse = w->a_valid && !fresh;   /* the corrector stopped there: A is its last matrix */
-	w->a_valid = 0;
-	if (!reuse && frc_matrix(hb, w, x, f, t, fresh, e))
+	const bl_hb_frc_opts *o = q->o;
+	double pe = fmax(p, o->param_min), dp = FRC_DP_REL * fmax(fabs(pe), fabs(o->to - o->from));
+	double lo = fmax(pe - dp, o->param_min), hi = pe + dp;
+	if (frc_move(q, lo, e) || bl_hb_residual(q->hb, x, q->rl, NULL) || frc_move(q, hi, e) ||
+	    bl_hb_residual(q->hb, x, Rp, NULL))
+		return bl_fail(e, "continuation at %s = %g %s: %s", o->pname, p, o->punit,
+			       e->msg[0] ? e->msg : "the residual is not finite");
+	for (int64_t i = 0; i < q->m; i++)
+		Rp[i] = (Rp[i] - q->rl[i]) / (hi - lo);
+	if (frc_move(q, pe, e) || bl_hb_residual(q->hb, x, r, J))
 		return -1;
-	memset(w->tn, 0, (size_t)(m + 1) * sizeof *w->tn);
-	w->tn[m] = 1;
-	if (bl_hb_dense_solve((int)m + 1, w->A, w->tn))
-		return bl_fail(e, "continuation at f = %g Hz: singular tangent system", f);
-	double s = nrm(w->tn, m + 1), d = 0;
-	for (int64_t k = 0; k <= m; k++)
-		d += w->tn[k] * t[k];
-	for (int64_t k = 0; k <= m; k++)
-		w->tn[k] /= d < 0 ? -s : s;
 	return 0;
 }
 
-/* Newton on [R; t . (y - yp)] = 0 from yp into y; iterations, or -1. Near
- * a contact whose slip just reaches c_r (its micro-slip branch) the
- * Jacobian changes on a scale of c_r / max|c| in x and Newton may cycle a
- * little above tol: after max_iter the best iterate is taken if its
- * residual is below FRC_FLOOR tol. A corrector still above FRC_HOPELESS tol after
- * FRC_HOPELESS_IT iterations gives up early (its step will be halved). */
-static int frc_correct(bl_hb *hb, frc_ws *w, const double *yp, double *y, const bl_hb_frc_opts *o, bl_hb_frc_res *res,
-		       double *resid, bl_err *e)
+static int frc_eval(void *ctx, const double *x, double p, int fresh, double *r, double *J, double *Rp, bl_err *e)
 {
-	int64_t m = w->m;
-	double dy = INFINITY, best = INFINITY;
-	w->a_valid = 0;
-	memcpy(y, yp, (size_t)(m + 1) * sizeof *y);
-	for (int it = 0;; it++) {
-		for (int64_t k = 0; k < m; k++)
-			w->xk[k] = y[k] * w->xs;
-		if (frc_matrix(hb, w, w->xk, y[m] * w->fs, w->t, it == 0, e))
-			return -1;
-		double c = 0;
-		for (int64_t k = 0; k <= m; k++)
-			c += w->t[k] * (y[k] - yp[k]);
-		*resid = nrm(w->r, m) / bl_hb_force_norm(hb);
-		/* converged, or at the floor of a piecewise-smooth residual (vanishing
-		 * steps); A is the matrix there */
-		w->a_valid = (*resid <= o->newton.tol && fabs(c) < 1e-9 && it > 0) ||
-			     (*resid <= FRC_FLOOR * o->newton.tol && it > 1 && dy < 1e-10);
-		if (w->a_valid)
-			return it;
-		if (it > 0 && *resid < best) {
-			best = *resid;
-			memcpy(w->yo, y, (size_t)(m + 1) * sizeof *y);
-		}
-		if (it >= o->newton.max_iter || (it >= FRC_HOPELESS_IT && best > FRC_HOPELESS * o->newton.tol)) {
-			if (!(best <= FRC_FLOOR * o->newton.tol))
-				return -1;
-			w->rough++;
-			memcpy(y, w->yo, (size_t)(m + 1) * sizeof *y);
-			for (int64_t k = 0; k < m; k++)
-				w->xk[k] = y[k] * w->xs;
-			*resid = best;
-			return it;
-		}
-		if (o->newton.interrupt && *o->newton.interrupt) {
-			res->interrupted = 1;
-			return -1;
-		}
-		for (int64_t k = 0; k < m; k++)
-			w->b[k] = -w->r[k];
-		w->b[m] = -c;
-		if (bl_hb_dense_solve((int)m + 1, w->A, w->b))
-			return -1;
-		for (int64_t k = 0; k <= m; k++)
-			y[k] += w->b[k];
-		dy = nrm(w->b, m + 1);
-		res->iters++;
-	}
+	frc_prob *q = ctx;
+	e->msg[0] = 0;
+	return q->o->param ? frc_eval_param(q, x, p, r, J, Rp, e) : frc_eval_freq(q, x, p, fresh, r, J, Rp, e);
 }
 
-static int frc_emit(bl_hb *hb, frc_ws *w, const double *y, int iters, double resid, bl_hb_point_fn fn, void *ctx,
-		    bl_hb_frc_res *res)
+static double frc_scale(void *ctx)
 {
-	bl_hb_point p = { y[w->m] * w->fs, w->xk, iters, resid };
-	for (int64_t k = 0; k < w->m; k++)
-		w->xk[k] = y[k] * w->xs;
-	res->points++;
-	return fn ? fn(ctx, hb, &p) : 0;
+	return bl_hb_force_norm(((frc_prob *)ctx)->hb);
 }
 
-/* the last point at f = to exactly, from the chord between y0 and y1 */
-static int frc_last(bl_hb *hb, frc_ws *w, const double *y0, double *y1, const bl_hb_frc_opts *o, bl_hb_stats *st,
-		    bl_err *e)
+static int frc_solve(void *ctx, double p, int start, double *x, int *iters, double *resid, int *intr, bl_err *e)
 {
-	int64_t m = w->m;
-	double a = (o->to / w->fs - y0[m]) / (y1[m] - y0[m]);
-	for (int64_t k = 0; k < m; k++)
-		w->xk[k] = (y0[k] + a * (y1[k] - y0[k])) * w->xs;
-	if (bl_hb_set_freq(hb, o->to, e) || bl_hb_solve(hb, w->xk, &o->newton, st, e))
-		return -1;
-	for (int64_t k = 0; k < m; k++)
-		y1[k] = w->xk[k] / w->xs;
-	y1[m] = o->to / w->fs;
-	return 0;
+	frc_prob *q = ctx;
+	bl_hb_stats st = { 0 };
+	int rc = (q->o->param ? frc_move(q, fmax(p, q->o->param_min), e) : bl_hb_set_freq(q->hb, p, e)) ||
+		 (start ? bl_hb_solve_start(q->hb, x, &q->o->newton, &st, e) : bl_hb_solve(q->hb, x, &q->o->newton, &st, e));
+	*iters = st.iters;
+	*resid = st.resid;
+	*intr = st.interrupted;
+	return rc ? -1 : 0;
 }
 
-/* One step from y (tangent w->t): the corrector from y + ds t, accepted if it
- * moved forward and the new tangent (into w->tn) turned by less than
- * FRC_COS_MIN (else, and after a failure, ds is halved; at ds_min a corner
- * of the curve is accepted). The iterations, or -1. */
-static int frc_step(bl_hb *hb, frc_ws *w, double *y, double *yp, double *ds, const bl_hb_frc_opts *o,
-		    bl_hb_frc_res *res, double *resid, bl_err *e)
+static int frc_point(void *ctx, double p, const double *x, int iters, double resid)
 {
-	int64_t m = w->m;
-	double fk = y[m] * w->fs;
-	memcpy(w->xp, y, (size_t)(m + 1) * sizeof *y);
-	for (;;) {
-		for (int64_t k = 0; k <= m; k++)
-			yp[k] = w->xp[k] + *ds * w->t[k];
-		int it = frc_correct(hb, w, yp, y, o, res, resid, e);
-		if (w->rough > FRC_MAX_ROUGH)
-			return bl_fail(e, "continuation stopped at f = %g Hz: %d points at the residual's floor (%.3g of "
-				       "the force, above tol): a rough stretch", fk, w->rough - 1, *resid);
-		if (res->interrupted) {
-			bl_fail(e, "continuation interrupted at f = %g Hz", fk);
-			return -1;
-		}
-		double adv = 0, dot = 0, dist = 0;
-		for (int64_t k = 0; it >= 0 && k <= m; k++) {
-			adv += (y[k] - w->xp[k]) * w->t[k];
-			dist += (y[k] - yp[k]) * (y[k] - yp[k]);
-		}
-		if (it >= 0 && adv > 0 && sqrt(dist) <= (*ds < 2 * o->ds_min ? FRC_CORNER_DIST : FRC_DIST_MAX * *ds) &&
-		    frc_tangent(hb, w, w->xk, y[m] * w->fs, w->t, 0, e) == 0) {
-			for (int64_t k = 0; k <= m; k++)
-				dot += w->tn[k] * w->t[k];
-			w->corners += dot < FRC_COS_MIN;
-			if (w->corners > FRC_MAX_CORNERS)
-				return bl_fail(e, "continuation stopped at f = %g Hz after %d corners (the residual is rough "
-					       "there: %.3g of the force)", fk, w->corners - 1, *resid);
-			if (dot >= FRC_COS_MIN || *ds < 2 * o->ds_min)
-				return it;
-		}
-		if ((*ds *= 0.5) < o->ds_min)
-			return bl_fail(e, "continuation failed at f = %g Hz: the corrector does not converge (residual "
-				       "%.3g of the force) even with the step %.3g", fk, *resid, *ds * 2);
-	}
-}
-
-static int frc_alloc(const bl_hb *hb, frc_ws *w, int64_t m)
-{
-	int64_t m1 = m + 1;
-	w->m = m;
-	w->r = malloc((size_t)m1 * sizeof *w->r);
-	w->rp = malloc((size_t)m1 * sizeof *w->rp);
-	w->J = malloc((size_t)(m1 * m1) * sizeof *w->J);
-	w->A = malloc((size_t)(m1 * m1) * sizeof *w->A);
-	w->b = malloc((size_t)m1 * 6 * sizeof *w->b);
-	w->dDc = malloc((size_t)((hb->H + 1) * hb->nc * hb->nc + 1) * sizeof *w->dDc);
-	w->dFeq = malloc((size_t)m1 * sizeof *w->dFeq);
-	if (!w->r || !w->rp || !w->J || !w->A || !w->b || !w->dDc || !w->dFeq)
-		return -1;
-	w->t = w->b + m1;
-	w->tn = w->t + m1;
-	w->xp = w->tn + m1;   /* the point before: y_k */
-	w->xk = w->xp + m1;
-	w->yo = w->xk + m1;   /* the corrector's best iterate */
-	return 0;
-}
-
-static void frc_free(frc_ws *w)
-{
-	free(w->r);
-	free(w->rp);
-	free(w->J);
-	free(w->A);
-	free(w->b);
-	free(w->dDc);
-	free(w->dFeq);
-}
-
-/* the first point, by Newton (homotopy if needed) from the linear solution */
-static int frc_first(bl_hb *hb, frc_ws *w, double *y, const bl_hb_frc_opts *o, bl_hb_frc_res *res, bl_err *e)
-{
-	bl_hb_stats st;
-	int64_t m = w->m;
-	if (bl_hb_set_freq(hb, o->from, e) || bl_hb_solve_start(hb, w->xk, &o->newton, &st, e)) {
-		res->interrupted = st.interrupted;
-		return -1;
-	}
-	res->iters += st.iters;
-	w->xs = nrm(w->xk, m);
-	if (!(w->xs > 0))
-		w->xs = 1;
-	w->fs = fabs(o->to - o->from);
-	for (int64_t k = 0; k < m; k++)
-		y[k] = w->xk[k] / w->xs;
-	y[m] = o->from / w->fs;
-	memset(w->t, 0, (size_t)(m + 1) * sizeof *w->t);
-	w->t[m] = o->to > o->from ? 1 : -1;
-	return st.iters;
+	frc_prob *q = ctx;
+	bl_hb_point pt = { q->o->param ? bl_hb_freq(q->hb) : p, x, iters, resid, p };
+	return q->fn ? q->fn(q->ctx, q->hb, &pt) : 0;
 }
 
 int hb_frc_pass(bl_hb *hb, const bl_hb_frc_opts *o, bl_hb_point_fn fn, void *ctx, bl_hb_frc_res *res, bl_err *e)
 {
-	frc_ws w = { 0 };
-	int64_t m = bl_hb_size(hb), m1 = m + 1;
-	double *y = malloc((size_t)m1 * 2 * sizeof *y), *yp = y ? y + m1 : NULL, ds = o->ds, resid = 0;
-	double dir = o->to > o->from ? 1 : -1;
-	int rc = -1, it;
+	int64_t m = bl_hb_size(hb);
+	frc_prob q = { hb, o, fn, ctx, m, NULL, NULL, NULL, NAN };
+	bl_cont_prob pb = { m, &q, frc_eval, frc_scale, frc_solve, frc_point, o->param ? o->pname : "f",
+			    o->param ? o->punit : "Hz" };
+	bl_cont_opts co = { o->from, o->to, o->ds, o->ds_min, o->ds_max, o->iter_want, o->max_points,
+			    o->newton.tol, o->newton.max_iter, o->newton.interrupt };
+	bl_cont_res cr = { 0 };
 	memset(res, 0, sizeof *res);
-	if (!y || frc_alloc(hb, &w, m)) {
-		bl_fail(e, "continuation: out of memory");
-		goto out;
-	}
-	if ((it = frc_first(hb, &w, y, o, res, e)) < 0)
-		goto out;
-	if (frc_emit(hb, &w, y, it, 0, fn, ctx, res))
-		goto done;
-	if (frc_tangent(hb, &w, w.xk, o->from, w.t, 1, e))
-		goto out;
-	memcpy(w.t, w.tn, (size_t)m1 * sizeof *w.t);
-	while (res->points < o->max_points) {
-		if ((it = frc_step(hb, &w, y, yp, &ds, o, res, &resid, e)) < 0)
-			goto out;
-		if (w.tn[m] * w.t[m] < 0)
-			res->turning++;
-		memcpy(w.t, w.tn, (size_t)m1 * sizeof *w.t);
-		if (dir * (y[m] * w.fs - o->from) < -0.5 * w.fs) {
-			bl_fail(e, "continuation left the range: f = %g Hz after a turning point", y[m] * w.fs);
-			goto out;
-		}
-		int last = dir * (y[m] * w.fs - o->to) >= 0;
-		bl_hb_stats st;
-		if (last && frc_last(hb, &w, w.xp, y, o, &st, e))
-			goto out;
-		if (frc_emit(hb, &w, y, last ? st.iters : it, last ? st.resid : resid, fn, ctx, res) || last)
-			goto done;
-		ds *= fmin(2.0, fmax(0.5, (double)o->iter_want / (it > 0 ? it : 1)));
-		ds = fmin(fmax(ds, o->ds_min), o->ds_max);
-	}
-	bl_fail(e, "continuation stopped at f = %g Hz: max_points = %d points without reaching %g Hz", y[m] * w.fs,
-		o->max_points, o->to);
-	goto out;
-done:
-	rc = 0;
-out:
-	frc_free(&w);
-	free(y);
+	q.rl = malloc((size_t)(m + 1) * sizeof *q.rl);
+	q.dDc = malloc((size_t)((hb->H + 1) * hb->nc * hb->nc + 1) * sizeof *q.dDc);
+	q.dFeq = malloc((size_t)(m + 1) * sizeof *q.dFeq);
+	int rc = q.rl && q.dDc && q.dFeq ? bl_cont_pass(&pb, &co, &cr, e) : bl_fail(e, "continuation: out of memory");
+	res->points = cr.points;
+	res->iters = cr.iters;
+	res->turning = cr.turning;
+	res->interrupted = cr.interrupted;
+	free(q.rl);
+	free(q.dDc);
+	free(q.dFeq);
 	return rc;
 }

@@ -8,7 +8,8 @@
  * fold past the resonance meets the one from 145 Hz). The corrector does
  * not converge at such a corner even with the smallest step. Then a second
  * pass runs from `to` backwards, and stops when it comes within FRC_MEET
- * (scaled by the first pass's units: ||dx|| / x_s + |df| / |to - from|) of
+ * (scaled by the first pass's units: ||dx|| / x_s + |dp| / |to - from|, p the
+ * continuation parameter: f, or that of bl_hb_frc_opts.param) of
  * the first pass's last point. Its points are given to fn in reverse, so
  * the curve still runs from `from` to `to`. If the passes do not meet
  * (the couple: the first stops at a second corner, 133.35 Hz, of a short
@@ -26,10 +27,10 @@ typedef struct both_ctx {
 	bl_hb_point_fn fn;
 	void *ctx;
 	int64_t m;
-	double *last;           /* m + 1: the first pass's last point (x, f) */
+	double *last;           /* m + 1: the first pass's last point (x, p) */
 	double xs, fs;          /* its scales */
 	int have_last, met;
-	double *pts;            /* the second pass: (x, f, iters, resid) per point */
+	double *pts;            /* the second pass: (x, p, f, iters, resid) per point */
 	long n, cap;
 } both_ctx;
 
@@ -37,7 +38,7 @@ static int first_point(void *p, bl_hb *hb, const bl_hb_point *pt)
 {
 	both_ctx *b = p;
 	memcpy(b->last, pt->x, (size_t)b->m * sizeof *b->last);
-	b->last[b->m] = pt->f;
+	b->last[b->m] = pt->p;
 	if (!b->have_last) {
 		double s = 0;
 		for (int64_t k = 0; k < b->m; k++)
@@ -52,7 +53,7 @@ static int first_point(void *p, bl_hb *hb, const bl_hb_point *pt)
 static int second_point(void *p, bl_hb *hb, const bl_hb_point *pt)
 {
 	both_ctx *b = p;
-	int64_t w = b->m + 3;
+	int64_t w = b->m + 4;
 	(void)hb;
 	if (b->n == b->cap) {
 		long cap = b->cap ? 2 * b->cap : 64;
@@ -64,24 +65,25 @@ static int second_point(void *p, bl_hb *hb, const bl_hb_point *pt)
 	}
 	double *row = b->pts + b->n++ * w, dx = 0;
 	memcpy(row, pt->x, (size_t)b->m * sizeof *row);
-	row[b->m] = pt->f;
-	row[b->m + 1] = pt->iters;
-	row[b->m + 2] = pt->resid;
+	row[b->m] = pt->p;
+	row[b->m + 1] = pt->f;
+	row[b->m + 2] = pt->iters;
+	row[b->m + 3] = pt->resid;
 	for (int64_t k = 0; k < b->m; k++)
 		dx += (pt->x[k] - b->last[k]) * (pt->x[k] - b->last[k]);
-	double d = sqrt(dx) / b->xs + fabs(pt->f - b->last[b->m]) / b->fs;
+	double d = sqrt(dx) / b->xs + fabs(pt->p - b->last[b->m]) / b->fs;
 	b->met = d <= FRC_MEET;
 	return b->met;
 }
 
-/* the second pass's points, last first, to fn (the condensation at each) */
-static int second_emit(bl_hb *hb, both_ctx *b, bl_hb_frc_res *res, bl_err *e)
+/* the second pass's points, last first, to fn (hb moved to each one's parameter) */
+static int second_emit(bl_hb *hb, const bl_hb_frc_opts *o, both_ctx *b, bl_hb_frc_res *res, bl_err *e)
 {
-	int64_t w = b->m + 3;
+	int64_t w = b->m + 4;
 	for (long j = b->n - 1; j >= 0; j--) {
 		const double *row = b->pts + j * w;
-		bl_hb_point pt = { row[b->m], row, (int)row[b->m + 1], row[b->m + 2] };
-		if (bl_hb_set_freq(hb, pt.f, e))
+		bl_hb_point pt = { row[b->m + 1], row, (int)row[b->m + 2], row[b->m + 3], row[b->m] };
+		if (hb_frc_goto(hb, o, pt.p, e))
 			return -1;
 		res->points++;
 		if (b->fn && b->fn(b->ctx, hb, &pt))
@@ -115,9 +117,9 @@ int bl_hb_frc(bl_hb *hb, const bl_hb_frc_opts *o, bl_hb_point_fn fn, void *ctx, 
 		res->passes = 2;
 		res->gap = !b.met;
 		res->gap_from = b.last[b.m];
-		res->gap_to = b.pts[(b.n - 1) * (b.m + 3) + b.m];
+		res->gap_to = b.pts[(b.n - 1) * (b.m + 4) + b.m];
 		bl_err e1 = *e;
-		rc = second_emit(hb, &b, res, e);
+		rc = second_emit(hb, o, &b, res, e);
 		if (rc == 0 && res->gap)
 			*e = e1;   /* why the first pass stopped */
 	}

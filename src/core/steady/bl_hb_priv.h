@@ -67,6 +67,8 @@ void hb_cell(const bl_law *law, double c0, double c1, double *mbar, double *a, d
 /* bl_hb_frc.c: one continuation pass from o->from to o->to (bl_hb_frc's
  * contract); bl_hb_frc_both.c runs it from both ends when needed. */
 int hb_frc_pass(bl_hb *hb, const bl_hb_frc_opts *o, bl_hb_point_fn fn, void *ctx, bl_hb_frc_res *res, bl_err *e);
+/* moves hb to the continuation parameter p: bl_hb_set_freq, or o->param */
+int hb_frc_goto(bl_hb *hb, const bl_hb_frc_opts *o, double p, bl_err *e);
 /* bl_hb_resid.c: r = Dcz (x) x - Feq for any condensed matrices Dcz ((H+1)
  * nc^2) and right side Feq (ncomp nc), e.g. their derivatives in f. */
 void hb_lin_apply(const bl_hb *hb, const double complex *Dcz, const double *Feq, const double *x, double *r);
