@@ -6,6 +6,7 @@
  * multiplier. The curve is kept as a run (abscissa f in the time column),
  * and written as "# f/Hz <signal>_amp/<unit> ... stable floquet_max". */
 #include "sh_hb.h"
+#include "sh_frc_param.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -13,8 +14,9 @@
 #include <string.h>
 
 const lfi_keyspec sh_keys_frc[] = {
-	{ "from", LFI_KEY_DOUBLE, 1, NULL, "first frequency, Hz" },
-	{ "to", LFI_KEY_DOUBLE, 1, NULL, "last frequency, Hz" },
+	{ "from", LFI_KEY_DOUBLE, 1, NULL, "first value of the parameter (the frequency, Hz, unless param=)" },
+	{ "to", LFI_KEY_DOUBLE, 1, NULL, "last value of the parameter" },
+	{ "param", LFI_KEY_ENUM, 0, SH_FRC_PARAM_CHOICES, "parameter continued at the current frequency: amplitude (F0, N), pull (F_p of every element, N), me (m_e of every element, kg), speed (rpm); default frequency" },
 	{ "name", LFI_KEY_STRING, 0, NULL, "name of the curve kept as a run (default run1, ...)" },
 	{ "harmonics", LFI_KEY_INT, 0, NULL, "harmonics H (default 9)" },
 	{ "samples", LFI_KEY_INT, 0, NULL, "AFT samples of a period, >= 2H+1 (default 1024)" },
@@ -39,6 +41,7 @@ typedef struct frc_ctx {
 	int oom;
 	int all, sign, stable;   /* stability_all=, det R_x's sign and the stability at the last point */
 	long hills;              /* points where Hill's method ran */
+	const sh_frc_param *par; /* param=: the first column's name and unit */
 	char err[512];
 } frc_ctx;
 
@@ -54,7 +57,7 @@ static int frc_stability(frc_ctx *c, bl_hb *hb, const bl_hb_point *pt, double *r
 		bl_hb_floquet_res fl;
 		bl_err e = { "" };
 		if (bl_hb_floquet(hb, pt->x, 0, &fl, &e)) {
-			snprintf(c->err, sizeof c->err, "at f = %g Hz: %s", pt->f, e.msg);
+			snprintf(c->err, sizeof c->err, "at %s = %g %s: %s", c->par->name, pt->p, c->par->unit, e.msg);
 			return 1;
 		}
 		c->stable = fl.stable;
@@ -83,7 +86,7 @@ static int frc_point(void *p, bl_hb *hb, const bl_hb_point *pt)
 	if (sh_hb_period(c->u, c->Q, NULL, c->amp))
 		return c->oom = 1;
 	double *row = r->data + r->nrows * w;
-	row[0] = pt->f;
+	row[0] = pt->p;
 	memcpy(row + 1, c->amp, (size_t)c->u->nsig * sizeof *row);
 	row[w - 3] = -1;
 	row[w - 2] = NAN;
@@ -111,9 +114,9 @@ static int frc_columns(sh_hb_setup *u, sh_run *r)
 	return 0;
 }
 
-static int frc_write(FILE *fp, const sh_run *r)
+static int frc_write(FILE *fp, const sh_run *r, const sh_frc_param *par)
 {
-	fprintf(fp, "# f/Hz");
+	fprintf(fp, "# %s/%s", par->name, par->unit);
 	for (int i = 0; i < r->nsig - 3; i++)
 		fprintf(fp, " %s/%s", r->sig[i].name, r->sig[i].unit);
 	fprintf(fp, " stable floquet_max\n");
@@ -133,13 +136,19 @@ static int frc_write(FILE *fp, const sh_run *r)
 	return ferror(fp) ? -1 : 0;
 }
 
+/* from= to= step= step_max= max_iter=; the range of a frequency here, of
+ * another parameter in sh_frc_param_setup */
 static lfi_status frc_opts(lfi_interp *in, lfi_keys *k, const sh_hb_setup *u, bl_hb_frc_opts *o)
 {
 	bl_hb_frc_opts_default(o);
 	if (lfi_keys_double(in, k, "from", 0, &o->from) || lfi_keys_double(in, k, "to", 0, &o->to) ||
 	    lfi_keys_double(in, k, "step", o->ds, &o->ds) || lfi_keys_double(in, k, "step_max", o->ds_max, &o->ds_max))
 		return LFI_ERROR;
-	if (!(o->from > 0) || !isfinite(o->from) || !(o->to > 0) || !isfinite(o->to) || o->from == o->to) {
+	int kind;
+	if (lfi_keys_enum(in, k, "param", SH_FRC_FREQUENCY, &kind))
+		return LFI_ERROR;
+	int freq = kind == SH_FRC_FREQUENCY;
+	if (freq && (!(o->from > 0) || !isfinite(o->from) || !(o->to > 0) || !isfinite(o->to) || o->from == o->to)) {
 		lfi_keys_error(in, k, "to", "from = %g Hz, to = %g Hz: both must be > 0 and differ", o->from, o->to);
 		return LFI_ERROR;
 	}
@@ -155,32 +164,59 @@ static lfi_status frc_opts(lfi_interp *in, lfi_keys *k, const sh_hb_setup *u, bl
 	return LFI_OK;
 }
 
+/* the statistics line and the warning of a gap, on stderr */
+static void frc_report(const sh_hb_setup *u, const sh_run *r, const bl_hb_frc_opts *o, const bl_hb_frc_res *res,
+		       const frc_ctx *c, const bl_err *e, int rc)
+{
+	const char *un = c->par->unit;
+	if (!u->quiet)
+		fprintf(stderr, "frc %s: %ld points, %g ... %g %s, %ld corrector iterations (%.2f per point), %d turning "
+			"points, %d pass%s, Hill at %ld points\n", r->name, r->nrows, o->from,
+			r->nrows ? r->data[(r->nrows - 1) * (r->nsig + 1)] : o->from, un, res->iters,
+			r->nrows ? (double)res->iters / r->nrows : 0.0, res->turning, res->passes,
+			res->passes > 1 ? "es" : "", c->hills);
+	if (rc == 0 && res->gap)
+		fprintf(stderr, "frc %s: warning: continued from both ends, no curve between %g and %g %s (%s)\n", r->name,
+			res->gap_from, res->gap_to, un, e->msg);
+}
+
+/* the continuation itself, its points into r */
+static int frc_solve(frc_ctx *c, const bl_hb_frc_opts *o, bl_hb_frc_res *res, bl_err *e)
+{
+	sh_hb_setup *u = c->u;
+	if (c->par->kind != SH_FRC_FREQUENCY && !u->quiet)
+		fprintf(stderr, "frc %s: param=%s from %g to %g %s at the current excitation frequency, %g Hz\n",
+			c->r->name, c->par->name, o->from, o->to, c->par->unit, bl_hb_freq(u->hb));
+	c->Q = malloc((size_t)(u->hsys->n * (2 * bl_hb_harmonics(u->hb) + 1)) * sizeof *c->Q);
+	c->amp = malloc((size_t)(u->nsig + 1) * sizeof *c->amp);
+	memset(res, 0, sizeof *res);
+	int rc = c->Q && c->amp ? bl_hb_frc(u->hb, o, frc_point, c, res, e) : -1;
+	free(c->Q);
+	free(c->amp);
+	return rc;
+}
+
 static lfi_status frc_run(lfi_interp *in, sh_session *s, lfi_keys *k, sh_hb_setup *u, sh_run *r, const char *out)
 {
 	bl_hb_frc_opts o;
-	if (frc_opts(in, k, u, &o) || frc_columns(u, r)) {
-		if (!r->sig)
-			lfi_error(in, "out of memory");
+	sh_frc_param par = { 0 };
+	if (frc_opts(in, k, u, &o) || sh_frc_param_setup(in, k, s, u, &o, &par)) {
+		sh_frc_param_free(&par);
 		return LFI_ERROR;
 	}
-	frc_ctx c = { in, u, r, NULL, NULL, 0, 0, 0, 0, 0, "" };
-	if (lfi_keys_bool(in, k, "stability_all", 0, &c.all))
+	if (frc_columns(u, r)) {
+		sh_frc_param_free(&par);
+		lfi_error(in, "out of memory");
 		return LFI_ERROR;
-	c.Q = malloc((size_t)(u->hsys->n * (2 * bl_hb_harmonics(u->hb) + 1)) * sizeof *c.Q);
-	c.amp = malloc((size_t)(u->nsig + 1) * sizeof *c.amp);
+	}
+	frc_ctx c = { in, u, r, NULL, NULL, 0, 0, 0, 0, 0, &par, "" };
 	bl_hb_frc_res res;
 	bl_err e = { "" };
-	int rc = c.Q && c.amp ? bl_hb_frc(u->hb, &o, frc_point, &c, &res, &e) : -1;
-	free(c.Q);
-	free(c.amp);
-	if (!u->quiet)
-		fprintf(stderr, "frc %s: %ld points, %g ... %g Hz, %ld corrector iterations (%.2f per point), %d turning "
-			"points, %d pass%s, Hill at %ld points\n", r->name, r->nrows, o.from,
-			r->nrows ? r->data[(r->nrows - 1) * (r->nsig + 1)] : o.from, res.iters,
-			r->nrows ? (double)res.iters / r->nrows : 0.0, res.turning, res.passes, res.passes > 1 ? "es" : "", c.hills);
-	if (rc == 0 && res.gap)
-		fprintf(stderr, "frc %s: warning: continued from both ends, no curve between %g and %g Hz (%s)\n", r->name,
-			res.gap_from, res.gap_to, e.msg);
+	int rc = lfi_keys_bool(in, k, "stability_all", 0, &c.all) ? -2 : frc_solve(&c, &o, &res, &e);
+	sh_frc_param_free(&par);
+	if (rc == -2)
+		return LFI_ERROR;
+	frc_report(u, r, &o, &res, &c, &e, rc);
 	if (rc || c.oom || c.err[0] || lfi_interrupted(in)) {
 		const char *why = c.oom ? "out of memory" : c.err[0] ? c.err : rc ? e.msg : "interrupted";
 		lfi_error(in, "frc %s: %s; the %ld points so far are kept", r->name, why, r->nrows);
@@ -194,8 +230,7 @@ static lfi_status frc_run(lfi_interp *in, sh_session *s, lfi_keys *k, sh_hb_setu
 		lfi_error(in, "frc: out=%s: %s", out, err);
 		return LFI_ERROR;
 	}
-	(void)s;
-	return sh_afile_done(in, f, frc_write(sh_afile_stream(f), r), out);
+	return sh_afile_done(in, f, frc_write(sh_afile_stream(f), r, &par), out);
 }
 
 lfi_status sh_cmd_frc(lfi_interp *in, int argc, char **argv, void *client)
