@@ -4,8 +4,9 @@
 # (every v2_amp / F0 the same, and hbm's at 15 N); in the speed the curve's
 # points equal hbm solved at those values (speed rpm=), and so do they in m_e
 # with friction (law tanh at 263.3 rpm: m_e moves the element and its
-# centrifugal normal load; without friction the element, k_e = 0, does not
-# touch the blades). In the pull (law tanh, at rest so that F_p is the
+# centrifugal normal load; without friction the response at these
+# conditions leaves the element at rest: |v2| is the same to 1e-12 for every
+# m_e, nothing to test). In the pull (law tanh, at rest so that F_p is the
 # whole normal load) the curve starts at the free system (hbm with law=none)
 # and ends stuck: the slip is 1e-4 of its free value and |v2| that of a
 # nearly rigid contact (hbm at 1e6 N) within 1e-4, and equals hbm at its
