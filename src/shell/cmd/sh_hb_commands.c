@@ -21,7 +21,7 @@ const lfi_cmddef sh_hb_commands[] = {
 	  "  hbm name=s quiet=yes; puts [stat peak signal=v2 run=s]",
 	  sh_keys_hbm },
 	{ "frc", sh_cmd_frc, NULL, NULL,
-	  "frc from=HZ to=HZ ?name=NAME? ?harmonics=H? ?samples=N? ?tol=TOL? ?max_iter=N? ?step=DS? ?step_max=DS? ?record=LIST? ?out=FILE|-? ?reduce=K? ?stability=BOOL? ?quiet=BOOL?",
+	  "frc from=P1 to=P2 ?param=frequency|amplitude|pull|me|speed? ?name=NAME? ?harmonics=H? ?samples=N? ?tol=TOL? ?max_iter=N? ?step=DS? ?step_max=DS? ?record=LIST? ?out=FILE|-? ?reduce=K? ?stability=BOOL? ?quiet=BOOL?",
 	  "Computes the frequency response curve of the current model from from= to to= Hz by "
 	  "pseudo-arclength continuation of the harmonic balance of hbm (same harmonics=, samples=, "
 	  "tol=, record=, reduce=): the first point by Newton from the linear solution, then a tangent "
@@ -33,8 +33,16 @@ const lfi_cmddef sh_hb_commands[] = {
 	  "every record= signal and, unless stability=no, the largest Floquet multiplier by Hill's method "
 	  "(stable when it is at most 1). out= writes the table \"# f/Hz <signal>_amp/<unit> ... stable "
 	  "floquet_max\"; the curve is kept as a run NAME (the time column holds f; its columns <signal>_amp, stable, floquet_max and point, the point number) for table, stat and plot. "
+	  "param= continues instead in a model parameter at the current excitation frequency (stated on "
+	  "stderr), from= to= in its units: amplitude (F0, N, >= 0), pull (the static pull F_p of every "
+	  "friction element, N, >= 0: the normal loads follow F_p + m_e r_e omega0^2), me (the mass m_e of "
+	  "every friction element, kg, > 0) or speed (rpm, > 0 unless excite phase_deg= fixed the phase: "
+	  "the phase 2 pi f dtheta / omega0 follows it, and has no limit at rest); each value is a copy of "
+	  "the model assembled there, the session's model is left unchanged. The table's first column is "
+	  "then the parameter (\"# pull/N v2_amp/m ...\") and so is the run's time column. "
 	  "A failure or Ctrl-C keeps the points so far.\n\n"
-	  "  frc from=120 to=145 record={v2} quiet=yes out=-",
+	  "  frc from=120 to=145 record={v2} quiet=yes out=-\n"
+	  "  frc param=pull from=0 to=100 record={v2} out=-",
 	  sh_keys_frc },
 	{ NULL }
 };
