@@ -81,6 +81,19 @@ else
 	fail frcparam-pull-stuck-limit "$(cat "$tmp/pull.sum") $(head -c 300 "$tmp/err")"
 fi
 
+# reduced (reduce=2): each move reduces the new system; a kept dof (v2) and
+# an interior one recovered through the reduction (v1_3) end equal to hbm
+# on the reduced model at the last pull (the recovery once read a freed
+# reduction)
+"$bin" -c "$tanh; frc name=c param=pull from=0 to=50 reduce=2 record={v2 v1_3} quiet=yes stability=no
+friction-element pull=50; hbm name=h reduce=2 record={v2 v1_3} quiet=yes stability=no
+puts \"[stat peak signal=v2_amp run=c last=0] [stat peak signal=v2 run=h] [stat peak signal=v1_3_amp run=c last=0] [stat peak signal=v1_3 run=h]\"" >"$tmp/red" 2>"$tmp/err"
+if awk '{ exit !(NF == 4 && ($1 - $2)^2 <= (1e-6 * $2)^2 && ($3 - $4)^2 <= (1e-6 * $4)^2 && $3 > 0) }' "$tmp/red"; then
+	pass frcparam-reduced-interior-signal
+else
+	fail frcparam-reduced-interior-signal "$(cat "$tmp/red") $(head -c 300 "$tmp/err")"
+fi
+
 # bad input
 bad() {
 	"$bin" -c "$lin; frc $2 $hbk" >/dev/null 2>"$tmp/err"

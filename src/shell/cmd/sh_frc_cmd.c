@@ -204,6 +204,8 @@ static lfi_status frc_run(lfi_interp *in, sh_session *s, lfi_keys *k, sh_hb_setu
 		sh_frc_param_free(&par);
 		return LFI_ERROR;
 	}
+	snprintf(r->xname, sizeof r->xname, "%s", par.name);   /* table and plot: f/Hz, pull/N, ... */
+	snprintf(r->xunit, sizeof r->xunit, "%s", par.unit);
 	if (frc_columns(u, r)) {
 		sh_frc_param_free(&par);
 		lfi_error(in, "out of memory");
@@ -253,8 +255,6 @@ lfi_status sh_cmd_frc(lfi_interp *in, int argc, char **argv, void *client)
 	    lfi_keys_string(in, k, "out", "none", &out))
 		goto done;
 	snprintf(r->name, sizeof r->name, "%s", nm);
-	snprintf(r->xname, sizeof r->xname, "f");
-	snprintf(r->xunit, sizeof r->xunit, "Hz");
 	if (sh_hb_prepare(in, s, k, &u))
 		goto done;
 	rc = frc_run(in, s, k, &u, r, out);

@@ -68,8 +68,13 @@ static int param_set(void *ctx, bl_hb *hb, double p, bl_err *e)
 		bl_system_free(sys);
 		return -1;
 	}
+	/* the signals were mapped onto the first reduction (kept dofs by their
+	   reduced index, interior ones recovered through it): the new one has
+	   the same kept dofs, so only the recovery moves to it (mapping again
+	   would take a reduced index for a full one) */
 	for (int i = 0; red && i < u->nsig; i++)
-		sh_signal_reduce(&u->sig[i], red);
+		if (u->sig[i].kind == BL_SIG_QX || u->sig[i].kind == BL_SIG_QDX)
+			u->sig[i].red = red;
 	bl_reduction_free(u->red);
 	bl_system_free(u->sys);
 	u->sys = sys;
