@@ -65,6 +65,7 @@ struct sh_session {
 	bl_model *model;        /* the current model (never NULL) */
 	int have_model;         /* 0 until reference, row or ring defines one */
 	unsigned run_counter;
+	char last_warning[600];  /* sh_warn_model's last text: each is given once */
 };
 
 /* The domain commands (sh_commands.h); their client is the sh_app. */
@@ -99,6 +100,9 @@ int sh_name_ok(lfi_interp *in, const char *name, int argi);
 int sh_need_model(lfi_interp *in, sh_session *s);
 /* Assembles the current model; sets the error on failure. */
 bl_system *sh_assemble(lfi_interp *in, sh_session *s);
+/* Warnings before run, hbm and frc (sh_bl_warn.c): friction elements
+ * without normal force, the inter-blade phase at rest; once per state. */
+void sh_warn_model(sh_session *s, const bl_system *sys);
 
 /* ---- signals (bl_signal.h; sh_bl_signal.c reports a bad name) ---- */
 /* Parses a signal name against the system; error with the list of kinds. */

@@ -324,6 +324,7 @@ static lfi_status run_integrate(lfi_interp *in, sh_session *s, lfi_keys *k, cons
 		bl_reduction_free(red);
 		return LFI_ERROR;
 	}
+	sh_warn_model(s, sys);
 	const bl_system *run_sys = red ? bl_reduction_system(red) : sys;
 	run_ctx c = { in, run_sys, r, o.t0, o.t1, use_steady ? &st : NULL, 0, isatty(2), wall_now(), 0 };
 	o.interrupt = lfi_interrupt_flag(in);   /* after every step, not only at outputs */

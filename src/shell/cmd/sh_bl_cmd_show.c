@@ -80,6 +80,35 @@ static void show_model(const bl_model *m)
 	printf("\n");
 }
 
+/* What the assembly makes of the model: each contact's normal force (32),
+ * and the inter-blade phase sigma of a harmonic excitation (the magnet's
+ * 2 pi f dtheta / omega0, given, or 0 at rest) or the delay of pulses. */
+static void show_assembled(const bl_model *m)
+{
+	bl_err e = { "" };
+	bl_system *sys = bl_assemble(m, &e);
+	if (!sys) {
+		printf("assembled: no (%s)\n", e.msg);
+		return;
+	}
+	for (int c = 0; c < sys->ncontacts; c++)
+		if (sys->contacts[c].element >= 0)
+			printf("normal_force_%c%d_N: %g\n", sys->contacts[c].side, sys->contacts[c].element + 1,
+			       sys->contacts[c].normal);
+	for (int k = 0; k < sys->nforces && sys->nblades > 1; k++) {
+		const bl_force *f = &sys->forces[k];
+		if (f->blade != 1)
+			continue;
+		if (f->kind == BL_FORCE_HARMONIC)
+			printf("interblade_phase_deg: %g%s\n", f->phase * 180 / M_PI,
+			       m->exc.phase_given ? " (given)" : sys->omega0 > 0 ? " (2 pi f dtheta / omega0)"
+							       : " (at rest: no magnet phase, blades in phase)");
+		else if (f->kind == BL_FORCE_PULSES)
+			printf("interblade_delay_s: %g\n", f->delay);
+	}
+	bl_system_free(sys);
+}
+
 lfi_status sh_cmd_show(lfi_interp *in, int argc, char **argv, void *client)
 {
 	sh_session *s = sh_app_bl(client);
@@ -88,9 +117,10 @@ lfi_status sh_cmd_show(lfi_interp *in, int argc, char **argv, void *client)
 		return LFI_ERROR;
 	}
 	show_library(in, s);
-	if (s->have_model)
+	if (s->have_model) {
 		show_model(s->model);
-	else
+		show_assembled(s->model);
+	} else
 		printf("assembly: none\n");
 	lfi_set_result(in, "");
 	return LFI_OK;

@@ -91,7 +91,10 @@ const lfi_cmddef sh_bl_commands[] = {
 	  sh_keys_excite },
 	{ "show", sh_cmd_show, NULL, NULL, "show",
 	  "Prints what is defined, as name: value lines: the library (materials, sections, shrouds, "
-	  "blades, runs) and the current model.",
+	  "blades, runs) and the current model, then what its assembly makes of it: the normal force "
+	  "of each contact (normal_force_A1_N, from the pull and the speed; 0 means that contact's "
+	  "friction does nothing) and the inter-blade phase of a harmonic excitation (the magnet's 2 pi "
+	  "f dtheta / omega0, the given phase_deg=, or 0 at rest) or the delay of pulses.",
 	  NULL },
 	{ "reset", sh_cmd_reset, NULL, NULL, "reset",
 	  "Forgets every definition, the current model and every run.",

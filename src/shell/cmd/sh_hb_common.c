@@ -80,6 +80,7 @@ lfi_status sh_hb_prepare(lfi_interp *in, sh_session *s, lfi_keys *k, sh_hb_setup
 		return LFI_ERROR;
 	if (!(u->sys = sh_assemble(in, s)) || hb_signals(in, k, u))
 		return LFI_ERROR;
+	sh_warn_model(s, u->sys);
 	bl_err e = { "" };
 	if (!(u->hb = bl_hb_new(u->hsys, (int)H, (int)N, &e))) {
 		lfi_error(in, "%s", e.msg);

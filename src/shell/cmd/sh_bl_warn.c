@@ -1,0 +1,58 @@
+/* sh_bl_warn.c: warnings before an analysis whose result would mislead
+ * without a word (issue 15): a friction element with a friction law but no
+ * normal force (at rest with no pull, F_C = F_p + m_e r_e omega0^2 = 0, so
+ * N_A = N_B = 0 and the law does nothing), and the inter-blade phase at
+ * rest, where the magnet's sigma = 2 pi f dtheta / omega0 has no value and
+ * the blades are excited in phase. Each warning goes to standard error
+ * once for a given model state: the session keeps the text last given, so
+ * a loop of runs warns once. */
+#include "sh_bl.h"
+
+#include <stdio.h>
+#include <string.h>
+
+/* friction elements with a law that acts and N_A = N_B = 0, as "1, 2" */
+static int silent_elements(const bl_system *sys, char *buf, size_t n)
+{
+	int count = 0;
+	size_t used = 0;
+	buf[0] = '\0';
+	for (int k = 0; k < sys->nelements; k++) {
+		double N = 0;
+		const bl_law *law = NULL;
+		for (int c = 0; c < sys->ncontacts; c++)
+			if (sys->contacts[c].element == k) {
+				N += sys->contacts[c].normal;
+				law = sys->contacts[c].law;
+			}
+		if (!law || !law->name || strcmp(law->name, "none") == 0 || N > 0)
+			continue;
+		if (used + 16 < n)
+			used += (size_t)snprintf(buf + used, n - used, "%s%d", count ? ", " : "", k + 1);
+		count++;
+	}
+	return count;
+}
+
+void sh_warn_model(sh_session *s, const bl_system *sys)
+{
+	char msg[sizeof s->last_warning], els[200];
+	size_t used = 0;
+	msg[0] = '\0';
+	int n = silent_elements(sys, els, sizeof els);
+	if (n > 0)
+		used += (size_t)snprintf(msg, sizeof msg,
+					 "warning: friction element%s %s carr%s no normal force (speed %g rpm, pull %g N): "
+					 "the friction law does nothing there; give a pull (friction-element pull=N) or a "
+					 "speed\n", n > 1 ? "s" : "", els, n > 1 ? "y" : "ies", s->model->rpm,
+					 s->model->nfric ? s->model->fric[0].Fp : 0.0);
+	const bl_excitation_def *x = &s->model->exc;
+	if (x->kind == BL_EXC_HARMONIC && !x->phase_given && !(sys->omega0 > 0) && sys->nblades > 1 &&
+	    used < sizeof msg)
+		snprintf(msg + used, sizeof msg - used,
+			 "note: at rest the magnet's inter-blade phase 2 pi f dtheta / omega0 has no value: the "
+			 "blades are excited in phase (0 deg); excite harmonic ... phase_deg=DEG sets it\n");
+	if (msg[0] && strcmp(msg, s->last_warning) != 0)
+		fputs(msg, stderr);
+	snprintf(s->last_warning, sizeof s->last_warning, "%s", msg);
+}

@@ -1,0 +1,52 @@
+#!/bin/sh
+# tests/sh/newuser.sh: what a new user tripped over (issue 15). A run or hbm
+# whose friction element carries no normal force warns (once for a given
+# state), and so does the inter-blade phase at rest; show prints the normal
+# forces (32) and sigma, checked against the formulas of the model.
+bin=$(pwd)/bladesh
+tmp=$(mktemp -d "${TMPDIR:-/tmp}/bladesh-nu.XXXXXX") || { echo "FAIL newuser-tmpdir"; exit 1; }
+trap 'rm -rf "$tmp"' EXIT
+pass() { echo "PASS $1"; }
+fail() { echo "FAIL $1: $2"; }
+
+# at rest without pull: one warning and one note for two runs; none once a pull is set
+"$bin" -c "reference; friction law=paper d=2; excite harmonic amplitude=15 frequency=131.65
+run duration=0.005 quiet=yes; run duration=0.005 quiet=yes
+friction-element pull=10; excite harmonic amplitude=15 frequency=131.65 phase_deg=180; run duration=0.005 quiet=yes" >"$tmp/out" 2>"$tmp/err"
+if [ "$(grep -c '^warning: friction element 1 carries no normal force (speed 0 rpm, pull 0 N): the friction law does nothing there' "$tmp/err")" = 1 ] &&
+	[ "$(grep -c '^note: at rest the magnet.s inter-blade phase 2 pi f dtheta / omega0 has no value: the blades are excited in phase (0 deg)' "$tmp/err")" = 1 ] &&
+	[ "$(grep -c . "$tmp/err")" = 2 ]; then
+	pass newuser-no-normal-force-warned-once
+else
+	fail newuser-no-normal-force-warned-once "$(cat "$tmp/err")"
+fi
+
+# hbm warns the same way; friction law=none does not warn
+"$bin" -c "reference; excite harmonic amplitude=15 frequency=131.65 phase_deg=180; hbm quiet=yes stability=no harmonics=1 samples=16
+friction law=none; run duration=0.002 quiet=yes" >"$tmp/out" 2>"$tmp/err"
+if [ "$(grep -c '^warning: friction element 1 carries no normal force' "$tmp/err")" = 1 ] && [ "$(grep -c . "$tmp/err")" = 1 ]; then
+	pass newuser-hbm-warns-law-none-not
+else
+	fail newuser-hbm-warns-law-none-not "$(cat "$tmp/err")"
+fi
+
+# show: N_A = F_C cos(beta + delta) / sin(beta), N_B = F_C cos(delta) / sin(beta),
+# F_C = F_p + m_e r_e omega0^2 (reference: beta 30, delta 10 deg, m_e 0.0108 kg,
+# r_e 0.45 m); sigma = 2 pi f dtheta / omega0 = 180 deg at 263.3 rpm, 131.65 Hz
+"$bin" -c "reference; speed rpm=263.3; friction-element pull=2; excite harmonic amplitude=15 frequency=131.65; show" >"$tmp/out" 2>"$tmp/err"
+na=$(awk '$1 == "normal_force_A1_N:" { print $2 }' "$tmp/out"); nb=$(awk '$1 == "normal_force_B1_N:" { print $2 }' "$tmp/out")
+sg=$(awk '$1 == "interblade_phase_deg:" { print $2 }' "$tmp/out")
+if [ -n "$na" ] && awk -v a="$na" -v b="$nb" -v s="$sg" 'BEGIN { pi = atan2(0, -1); w = 263.3 * 2 * pi / 60; fc = 2 + 0.0108 * 0.45 * w * w
+	ea = fc * cos(40 * pi / 180) / sin(30 * pi / 180); eb = fc * cos(10 * pi / 180) / sin(30 * pi / 180)
+	sig = 2 * pi * 131.65 * (6 * pi / 180) / w * 180 / pi
+	exit !((a - ea)^2 < (1e-5 * ea)^2 && (b - eb)^2 < (1e-5 * eb)^2 && (s - sig)^2 < 1e-6) }'; then
+	pass newuser-show-normal-forces-and-phase
+else
+	fail newuser-show-normal-forces-and-phase "N_A $na N_B $nb sigma $sg: $(tail -5 "$tmp/out" | tr '\n' '|')"
+fi
+"$bin" -c "reference; excite harmonic amplitude=15 frequency=131.65; show" >"$tmp/out" 2>"$tmp/err"
+if grep -q '^interblade_phase_deg: 0 (at rest: no magnet phase, blades in phase)$' "$tmp/out" && grep -q '^normal_force_B1_N: 0$' "$tmp/out"; then
+	pass newuser-show-at-rest
+else
+	fail newuser-show-at-rest "$(tail -4 "$tmp/out" | tr '\n' '|')"
+fi
