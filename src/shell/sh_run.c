@@ -1,6 +1,7 @@
 /* sh_run.c: scripts, -c, and commands read from a pipe. */
 #include "sh_run.h"
 #include "sh_buf.h"
+#include "sh_sigint.h"
 
 #include <errno.h>
 #include <stdlib.h>
@@ -33,6 +34,24 @@ static int finish(lfi_interp *in, lfi_status st)
 	return rc ? SH_EXIT_ERROR : SH_EXIT_OK;
 }
 
+/* Evaluates text with Ctrl-C caught, as at the prompt: a long command (a
+ * run) stops and keeps what it has, the script ends with a message and
+ * the status SH_EXIT_INTERRUPT (128 + SIGINT, as shells report it). */
+static int eval_guarded(lfi_interp *in, const char *text, size_t len, const char *name, int line)
+{
+	int guard = sh_sigint_eval_begin(in) == 0;
+	lfi_status st = lfi_eval(in, text, len, name, line);
+	int hit = guard && sh_sigint_pending();
+	if (guard)
+		sh_sigint_eval_end(in);
+	int rc = finish(in, st);
+	if (hit) {
+		sh_warn("interrupted (Ctrl-C)");
+		return SH_EXIT_INTERRUPT;
+	}
+	return rc;
+}
+
 int sh_run_file(lfi_interp *in, const char *path)
 {
 	FILE *f = fopen(path, "rb");
@@ -52,14 +71,14 @@ int sh_run_file(lfi_interp *in, const char *path)
 		sh_warn("cannot read '%s': %s", path, strerror(err));
 		return SH_EXIT_ERROR;
 	}
-	lfi_status st = lfi_eval(in, text.data, text.len, path, 1);
+	rc = eval_guarded(in, text.data, text.len, path, 1);
 	sh_buf_free(&text);
-	return finish(in, st);
+	return rc;
 }
 
 int sh_run_string(lfi_interp *in, const char *text, const char *name)
 {
-	return finish(in, lfi_eval(in, text, strlen(text), name, 1));
+	return eval_guarded(in, text, strlen(text), name, 1);
 }
 
 int sh_run_stream(lfi_interp *in, FILE *f, const char *name)
@@ -80,7 +99,7 @@ int sh_run_stream(lfi_interp *in, FILE *f, const char *name)
 		}
 		if (!lfi_complete(cmd.data, cmd.len))
 			continue;
-		rc = finish(in, lfi_eval(in, cmd.data, cmd.len, name, first));
+		rc = eval_guarded(in, cmd.data, cmd.len, name, first);
 		sh_buf_clear(&cmd);
 		if (lfi_returned(in))
 			break;   /* a top-level return ends the input, as in a script */

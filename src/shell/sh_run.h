@@ -6,7 +6,7 @@
 #include <stdio.h>
 
 /* Exit statuses of bladesh. */
-enum { SH_EXIT_OK = 0, SH_EXIT_ERROR = 1, SH_EXIT_USAGE = 2 };
+enum { SH_EXIT_OK = 0, SH_EXIT_ERROR = 1, SH_EXIT_USAGE = 2, SH_EXIT_INTERRUPT = 130 };
 
 /* After an evaluation: prints the error report (or the misuse of
  * break/continue) to stderr, stdout flushed first. Returns 0 if st is a

@@ -50,3 +50,22 @@ if grep -q '^interblade_phase_deg: 0 (at rest: no magnet phase, blades in phase)
 else
 	fail newuser-show-at-rest "$(tail -4 "$tmp/out" | tr '\n' '|')"
 fi
+
+# Ctrl-C in a script: the run stops, its out= file is written with the
+# samples so far, the script ends with a message and the status 130
+cd "$tmp" || exit 1
+printf 'reference; speed rpm=263.3; excite harmonic amplitude=15 frequency=131.65\nrun name=long duration=20 out=long.dat record={v2}\nputs after\n' >long.bsh
+"$bin" long.bsh >long.out 2>long.err &
+pid=$!
+sleep 2
+kill -INT $pid
+wait $pid
+st=$?
+rows=$(grep -vc '^#' long.dat 2>/dev/null)
+if [ "$st" = 130 ] && [ "$(head -1 long.dat 2>/dev/null)" = '# t/s v2/m' ] && [ "${rows:-0}" -gt 10 ] &&
+	grep -q "^long.bsh:2:1: run long interrupted at t = .* s; the $rows samples so far are kept and written to long.dat$" long.err &&
+	grep -q '^bladesh: interrupted (Ctrl-C)$' long.err && ! grep -q after long.out && ! ls long.dat.tmp.* >/dev/null 2>&1; then
+	pass newuser-sigint-script
+else
+	fail newuser-sigint-script "status $st, $rows rows; $(head -c 300 long.err)"
+fi

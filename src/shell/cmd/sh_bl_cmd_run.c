@@ -53,6 +53,7 @@ typedef struct run_ctx {
 	int progress;
 	double last_print;
 	int oom;
+	const char *written;     /* interrupted: the out= file written with the samples so far */
 } run_ctx;
 
 static double wall_now(void)
@@ -266,7 +267,8 @@ static lfi_status run_outcome(lfi_interp *in, const run_ctx *c, int rc, const bl
 		return LFI_ERROR;
 	}
 	if (r->res.status == BL_RUN_STOPPED || r->res.status == BL_RUN_INTERRUPTED) {
-		lfi_error(in, "run %s interrupted at t = %g s; the %ld samples so far are kept", r->name, r->res.t_end, r->nrows);
+		lfi_error(in, "run %s interrupted at t = %g s; the %ld samples so far are kept%s%s", r->name,
+			  r->res.t_end, r->nrows, c->written ? " and written to " : "", c->written ? c->written : "");
 		return LFI_ERROR;
 	}
 	if (c->steady && !c->is_steady) {
@@ -326,7 +328,7 @@ static lfi_status run_integrate(lfi_interp *in, sh_session *s, lfi_keys *k, cons
 	}
 	sh_warn_model(s, sys);
 	const bl_system *run_sys = red ? bl_reduction_system(red) : sys;
-	run_ctx c = { in, run_sys, r, o.t0, o.t1, use_steady ? &st : NULL, 0, isatty(2), wall_now(), 0 };
+	run_ctx c = { in, run_sys, r, o.t0, o.t1, use_steady ? &st : NULL, 0, isatty(2), wall_now(), 0, NULL };
 	o.interrupt = lfi_interrupt_flag(in);   /* after every step, not only at outputs */
 	bl_err e = { "" };
 	int rc = bl_integrate(run_sys, &o, record, &c, &r->res, &e);
@@ -349,6 +351,16 @@ static lfi_status run_integrate(lfi_interp *in, sh_session *s, lfi_keys *k, cons
 		run_report(r);
 	if (c.is_steady && !quiet)
 		steady_report(r, &st);
+	if (f && r->res.status == BL_RUN_INTERRUPTED && r->nrows > 0 && !c.oom) {
+		/* Ctrl-C: the samples so far go to out= as well (atomically) */
+		char err[600];
+		int bad = sh_run_write(f, r, NULL, 0, -INFINITY, INFINITY);
+		if (bad)
+			sh_afile_abort(f);
+		else if (sh_afile_commit(f, err, sizeof err) == 0)
+			c.written = out;
+		f = NULL;
+	}
 	lfi_status stt = run_outcome(in, &c, rc, &e);
 	if (stt == LFI_OK)
 		return run_output(in, r, f, out);
