@@ -54,6 +54,26 @@ typedef struct bl_blade_def {
 				 * the law bl_law_quadratic and N = c_q */
 	double sensor_offset;   /* sensor-offset: the sensor sees v + e phi at the
 				 * shroud, e in m (signal vsB); no dynamics */
+	/* Lumped oscillator (bl_lumped.c): oscillator = 1 makes the blade one
+	 * dof v (its "shroud" v, no psi, no phi, no elements: nel = 0, len =
+	 * sec = NULL, mat, r0, shroud, lumped unused): mass osc_m (plus dm),
+	 * a spring osc_k and a damper osc_c to its base (the root). Its own
+	 * c is its damping: the model's damping (ratio=, alpha=, beta=) is for
+	 * beam blades and adds nothing here. No speed effects (no centrifugal
+	 * stiffening, no gyroscopic terms). */
+	int oscillator;
+	double osc_m, osc_k, osc_c;   /* kg, N/m, N s/m */
+	/* Ground contact (bl_ground.c): ground = 1 adds a friction contact
+	 * between the shroud (or the oscillator) and the ground, fixed, under
+	 * the normal load ground_N: slip c = v' + ground_arm phi' (the arm
+	 * of a beam blade's shroud; 0 for an oscillator), F_t = N mu(c) with
+	 * ground_law, or elastic with ground_kt > 0 (bristle dof, as the
+	 * contact-stiffness extension). Signals slipGB ftGB nGB, B the blade. */
+	int ground;
+	double ground_N;              /* N >= 0 */
+	double ground_arm;            /* m */
+	double ground_kt;             /* N/m, 0: rigid */
+	bl_law ground_law;
 } bl_blade_def;
 
 /* Friction element k between blade k (contact A) and blade k+1 (contact B). */
@@ -116,6 +136,10 @@ typedef struct bl_model {
 	double rpm;             /* disk speed */
 	double pitch;           /* blade pitch dtheta, rad */
 	bl_excitation_def exc;
+	/* Support (base) excitation (bl_base.c, bl_system.h): the prescribed
+	 * displacement u(t) of the base of every blade, which must all be
+	 * lumped oscillators; base.on = 0: none. */
+	bl_base base;
 } bl_model;
 
 /* The reference parameter set of MODEL.md section 7: nblades blades of 5
@@ -177,5 +201,14 @@ void bl_modes_free(bl_modes *m);
  * (Hz) into out[k * nmodes + i], with G (gyroscopic solver); NAN where a
  * mode is missing. */
 int bl_campbell(const bl_model *m, const double *rpm, int nrpm, int nmodes, double *out, bl_err *e);
+
+/* ---- lumped oscillators, ground contacts, base excitation ---- */
+/* Makes b a lumped oscillator of mass m, stiffness k and damping c to its
+ * base (bl_blade_def.oscillator), clearing b first (b's arrays freed). */
+void bl_blade_oscillator(bl_blade_def *b, double m, double k, double c);
+/* u(t) = U sin(2 pi f t): one harmonic, so the equivalent force on an
+ * oscillator is U sqrt(k^2 + (c 2 pi f)^2) sin(2 pi f t - phase), phase =
+ * -atan2(c 2 pi f, k): a harmonic force (harmonic balance takes it). */
+void bl_base_harmonic(bl_base *b, double U, double f);
 
 #endif

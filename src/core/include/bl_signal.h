@@ -12,6 +12,8 @@
  *   nAK nBK               normal force there, N
  *   forceB                excitation force on blade B, N: the sum of the
  *                         system's forces on that blade at t
+ *   slipGB ftGB nGB       ground contact of blade B: slip v' (+ r phi'), friction, normal force
+ *   baseB basedotB        base displacement u (m) and velocity (m/s) of lumped oscillator B
  *   ekin epot work visc fric balance   energies, J
  *
  * A state signal (dof values and velocities, v_e, the sensor) is linear in
@@ -35,7 +37,9 @@ typedef enum {
 	BL_SIG_ENERGY,  /* energy term index (ekin ... balance) */
 	BL_SIG_SENSOR,  /* v + e phi at the shroud of blade index */
 	BL_SIG_QX,      /* interior dof of a reduced run, index in the full system */
-	BL_SIG_QDX      /* its velocity */
+	BL_SIG_QDX,     /* its velocity */
+	BL_SIG_BASE,    /* base displacement u of lumped oscillator index, m */
+	BL_SIG_BASED    /* its velocity u', m/s */
 } bl_signal_kind;
 
 /* One signal: its name as written, its unit, and how to compute it. */

@@ -101,7 +101,7 @@ typedef struct bl_contact {
 	int64_t dof_z;      /* kt > 0: the bristle dof (z = its velocity) */
 	int blade;          /* 0-based blade index */
 	int element;        /* 0-based friction element index */
-	char side;          /* 'A' or 'B' */
+	char side;          /* 'A' or 'B'; 'D' drag, 'G' ground (element = blade) */
 } bl_contact;
 
 /* ---- excitation: a force along y on one dof ---- */
@@ -136,6 +136,32 @@ typedef struct bl_blade_dofs {
 	double sensor_offset; /* e of the sensor-offset extension: the sensor
 			       * reads v + e phi of the shroud (m; 0: v) */
 } bl_blade_dofs;
+/* A lumped oscillator (bl_model.h) has one dof: first = shroud_v, nnodes
+ * = 1, shroud_psi = shroud_phi = -1. The blade's dofs are first ...
+ * first + bl_blade_nd(b) - 1. */
+static inline int64_t bl_blade_nd(const bl_blade_dofs *b)
+{
+	return b->shroud_psi < 0 ? 1 : 3 * (int64_t)b->nnodes;
+}
+
+/* ---- support (base) excitation ----
+ * The base of each lumped oscillator moves by the prescribed
+ *   u(t) = a0 + sum_{h=1..nh} a_h cos(h w t) + b_h sin(h w t),
+ * and its spring k and damper c pull the oscillator with k u + c u': the
+ * system carries this as harmonic forces on the oscillator's v (one per
+ * harmonic, F_h sin(h w t - phase_h), and k a0 as a constant force of
+ * frequency 0), v stays the absolute displacement z. The work of these
+ * forces is the energy balance's work. */
+#define BL_BASE_MAX_H 16
+typedef struct bl_base {
+	int on;             /* 0: no base excitation */
+	double w;           /* fundamental, rad/s (> 0) */
+	double a0;          /* mean, m */
+	int nh;             /* harmonics, 1 ... BL_BASE_MAX_H */
+	double a[BL_BASE_MAX_H], b[BL_BASE_MAX_H]; /* cos, sin amplitudes of harmonic h = 1 + index, m */
+} bl_base;
+/* u(t), m; *ud = u'(t), m/s (ud may be NULL). */
+double bl_base_u(const bl_base *b, double t, double *ud);
 
 /* ---- the assembled system ----
  * Dof ordering (narrow band, the paper's q = [q_1, v_e, q_2] generalized):
@@ -151,7 +177,10 @@ typedef struct bl_blade_dofs {
  * them.
  * Contacts: 2 per friction element (A, B) in element order, then one drag
  * contact per blade with quadratic damping (side 'D', element -1,
- * dof_phi = dof_e = -1: against the ground). */
+ * dof_phi = dof_e = -1: against the ground), then one ground friction
+ * contact per blade with a ground contact (side 'G', element = the blade
+ * index, dof_e = -1, dof_phi = the shroud phi if it has an arm, else -1);
+ * the bristle dofs of elastic ground contacts follow the elements'. */
 typedef struct bl_system {
 	int64_t n;                 /* number of dofs */
 	bl_csc *M, *B, *G, *K;     /* n x n each; G may have no entries at rest */
@@ -172,6 +201,9 @@ typedef struct bl_system {
 	/* Damping coefficients of each blade, B_B = alpha M_B + beta K_s,B
 	 * (nblades each). */
 	double *alpha, *beta;
+	/* The base motion of the lumped oscillators (base.on = 0: none);
+	 * their forces are in forces[] (bl_base in this file). */
+	bl_base base;
 } bl_system;
 
 void bl_system_free(bl_system *s);

@@ -49,9 +49,9 @@ int bl_eig_sym(int n, double *K, double *M, double *w, double *V, bl_err *e)
 static int is_bending(const bl_system *s, int64_t d)
 {
 	for (int b = 0; b < s->nblades; b++) {
-		int64_t f = s->blades[b].first, l = f + 3 * (int64_t)s->blades[b].nnodes;
-		if (d >= f && d < l)
-			return (d - f) % 3 != 2;
+		int64_t f = s->blades[b].first, l = f + bl_blade_nd(&s->blades[b]);
+		if (d >= f && d < l)   /* a lumped oscillator's one dof is its v */
+			return s->blades[b].shroud_psi < 0 || (d - f) % 3 != 2;
 	}
 	return 1;
 }

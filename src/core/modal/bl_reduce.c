@@ -59,6 +59,9 @@ static int owners(const bl_system *s, int *owner, bl_err *e)
 		owner[d] = -1;
 	for (int b = 0; b < s->nblades; b++) {
 		const bl_blade_dofs *bd = &s->blades[b];
+		if (bd->shroud_psi < 0)
+			return bl_fail(e, "reduce: blade %d is a lumped oscillator (one dof, v): it has no interior dofs "
+				       "to reduce; run without reduce=", b + 1);
 		int64_t f = bd->first, l = f + 3 * (int64_t)bd->nnodes;
 		if (bd->nnodes < 1 || f < 0 || l > s->n)
 			return bl_fail(e, "reduce: blade %d: dofs %lld .. %lld outside the system",
@@ -439,6 +442,9 @@ int bl_reduce_check(const bl_system *s, long long K, bl_err *e)
 	if (K < 0 || K > BL_REDUCE_MAXK)
 		return bl_fail(e, "got %lld; must be 0 (static condensation) ... %d", K, BL_REDUCE_MAXK);
 	for (int b = 0; b < s->nblades; b++) {
+		if (s->blades[b].shroud_psi < 0)
+			return bl_fail(e, "blade %d is a lumped oscillator (one dof, v): it has no interior dofs to "
+				       "reduce; run without reduce=", b + 1);
 		long long ni = 3LL * s->blades[b].nnodes - NBND;
 		if (K > ni)
 			return bl_fail(e, "got %lld; blade %d has %lld interior dofs (%d free nodes, the shroud's 3 dofs "

@@ -7,12 +7,16 @@
  * centrifugal force); contact stiffness kt makes each contact of the
  * element elastic (a bristle dof z per contact, bl_contact); quadratic drag
  * c_q is a ground contact on
- * the shroud v; the sensor offset is bookkeeping for the signal vsB. */
+ * the shroud v; the sensor offset is bookkeeping for the signal vsB.
+ * A lumped oscillator is one dof (bl_lumped.c); ground friction contacts
+ * (bl_ground.c) follow the drag contacts; base excitation adds forces
+ * (bl_base.c). */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 #include "model/bl_fem.h"
 #include "bl_friction.h"
+#include "model/bl_lumped.h"
 
 /* Positions of the blades and the friction elements' v_e. */
 static int64_t layout(const bl_model *m, bl_system *s)
@@ -22,6 +26,15 @@ static int64_t layout(const bl_model *m, bl_system *s)
 		const bl_blade_def *b = &m->blades[j];
 		bl_blade_dofs *bd = &s->blades[j];
 		bd->first = d;
+		if (b->oscillator) {   /* one dof v (bl_lumped.c) */
+			bd->nnodes = 1;
+			bd->shroud_v = d;
+			bd->shroud_psi = bd->shroud_phi = -1;
+			d += 1;
+			if (j < m->nfric)
+				s->element_dof[j] = d++;
+			continue;
+		}
 		bd->nnodes = b->nel;
 		bd->shroud_v = d + 3 * (int64_t)(b->nel - 1);
 		bd->shroud_psi = bd->shroud_v + 1;
@@ -34,13 +47,18 @@ static int64_t layout(const bl_model *m, bl_system *s)
 	for (int k = 0; k < m->nfric; k++)
 		if (m->fric[k].kt > 0)
 			d += 2;   /* bristles z_A, z_B */
-	return d;
+	int zg;
+	bl_ground_count(m, &zg);
+	return d + zg;  /* bristles of elastic ground contacts */
 }
 
 /* First bristle dof: after every blade and element dof. */
 static int64_t bristle_base(const bl_model *m, const bl_system *s)
 {
 	int64_t d = s->n;
+	int zg;
+	bl_ground_count(m, &zg);
+	d -= zg;
 	for (int k = 0; k < m->nfric; k++)
 		if (m->fric[k].kt > 0)
 			d -= 2;
@@ -61,6 +79,8 @@ static int blade_damping(const bl_model *m, int j, double *alpha, double *beta, 
 {
 	const bl_damping_def *d = &m->damping;
 	*alpha = *beta = 0.0;
+	if (m->blades[j].oscillator)
+		return 0;   /* its own c (bl_lumped.c) */
 	if (d->kind == BL_DAMP_ALPHABETA) {
 		*alpha = d->alpha;
 		*beta = d->beta;
@@ -69,7 +89,8 @@ static int blade_damping(const bl_model *m, int j, double *alpha, double *beta, 
 	if (d->kind != BL_DAMP_RATIO || d->zeta == 0)
 		return 0;
 	/* identical blades share their coefficients */
-	if (j > 0 && memcmp(&m->blades[j].mat, &m->blades[j - 1].mat, sizeof(bl_material)) == 0 &&
+	if (j > 0 && !m->blades[j - 1].oscillator &&
+	    memcmp(&m->blades[j].mat, &m->blades[j - 1].mat, sizeof(bl_material)) == 0 &&
 	    m->blades[j].nel == m->blades[j - 1].nel && m->blades[j].lumped == m->blades[j - 1].lumped &&
 	    memcmp(&m->blades[j].shroud, &m->blades[j - 1].shroud, sizeof(bl_shroud)) == 0 &&
 	    memcmp(m->blades[j].len, m->blades[j - 1].len, (size_t)m->blades[j].nel * sizeof(double)) == 0 &&
@@ -177,7 +198,7 @@ static int contacts(const bl_model *m, bl_system *s, double omega0, bl_err *e)
 		}
 	}
 	drag_contacts(m, s);
-	return 0;
+	return bl_ground_contacts(m, s, 2 * m->nfric + ndrag(m), m->nfric, p, e);
 }
 
 /* Forces on the shroud v of each blade j (0-based), MODEL.md 6:
@@ -247,14 +268,14 @@ static int alloc_parts(const bl_model *m, bl_system *s)
 {
 	s->nblades = m->nblades;
 	s->nelements = m->nfric;
-	s->ncontacts = 2 * m->nfric + ndrag(m);
+	s->ncontacts = 2 * m->nfric + ndrag(m) + bl_ground_count(m, NULL);
 	s->blades = calloc((size_t)m->nblades, sizeof *s->blades);
 	s->alpha = calloc((size_t)m->nblades, sizeof *s->alpha);
 	s->beta = calloc((size_t)m->nblades, sizeof *s->beta);
 	size_t ne = m->nfric ? (size_t)m->nfric : 1;
 	s->element_dof = calloc(ne, sizeof *s->element_dof);
 	s->contacts = calloc((size_t)s->ncontacts + 1, sizeof *s->contacts);
-	s->laws = calloc(ne, sizeof *s->laws);
+	s->laws = calloc(ne + (size_t)m->nblades, sizeof *s->laws); /* elements', then ground contacts' */
 	return (s->blades && s->alpha && s->beta && s->element_dof && s->contacts && s->laws) ? 0 : -1;
 }
 
@@ -284,6 +305,13 @@ static int matrices(const bl_model *m, bl_system *s, double omega0, bl_err *e)
 		}
 		o.alpha = s->alpha[j];
 		o.beta = s->beta[j];
+		if (m->blades[j].oscillator) {
+			if (bl_oscillator_add(&m->blades[j], s->blades[j].shroud_v, o.M, o.K, o.B)) {
+				bl_fail(e, "assembly: out of memory");
+				goto done;
+			}
+			continue;
+		}
 		bl_blade_def b = m->blades[j];
 		b.shroud.m += b.dm;   /* detuning mass: a point mass at the shroud centre */
 		if (bl_blade_add(&b, omega0, s->blades[j].first, &o, e))
@@ -300,6 +328,10 @@ static int matrices(const bl_model *m, bl_system *s, double omega0, bl_err *e)
 		}
 		if (m->fric[k].kt > 0)
 			p += 2;
+	}
+	if (bl_ground_bristles(m, o.M, p)) {
+		bl_fail(e, "assembly: out of memory");
+		goto done;
 	}
 	s->M = bl_csc_from_triplet(o.M);
 	s->K = bl_csc_from_triplet(o.K);
@@ -331,7 +363,8 @@ bl_system *bl_assemble(const bl_model *m, bl_err *e)
 	double omega0 = 2.0 * M_PI * m->rpm / 60.0;
 	s->omega0 = omega0;
 	s->n = layout(m, s);
-	if (matrices(m, s, omega0, e) || forces(m, s, omega0, e) || contacts(m, s, omega0, e)) {
+	if (matrices(m, s, omega0, e) || forces(m, s, omega0, e) || bl_base_forces(m, s, e) ||
+	    contacts(m, s, omega0, e)) {
 		bl_system_free(s);
 		return NULL;
 	}

@@ -3,6 +3,7 @@
  * the range. Blades and friction elements are numbered from 1 in messages. */
 #include <math.h>
 #include "model/bl_fem.h"
+#include "model/bl_lumped.h"
 
 #define POS(x) ((x) > 0 && isfinite(x))
 #define NONNEG(x) ((x) >= 0 && isfinite(x))
@@ -37,6 +38,10 @@ static int check_blade_ext(const bl_blade_def *b, int j, bl_err *e)
 
 static int check_blade(const bl_blade_def *b, int j, bl_err *e)
 {
+	if (b->oscillator == 1)
+		return bl_oscillator_check(b, j, e) || bl_ground_check(b, j, e) ? -1 : 0;
+	if (b->oscillator != 0)
+		return bl_fail(e, "blade %d: oscillator = %d: must be 0 (beam) or 1 (lumped oscillator)", j, b->oscillator);
 	const bl_material *m = &b->mat;
 	if (!POS(m->E))
 		return bl_fail(e, "blade %d: Young's modulus E = %g Pa: must be > 0", j, m->E);
@@ -69,7 +74,7 @@ static int check_blade(const bl_blade_def *b, int j, bl_err *e)
 		return bl_fail(e, "blade %d: shroud inertia I_zeta = %g kg m^2: must be >= 0", j, s->Izeta);
 	if (b->lumped != 0 && b->lumped != 1)
 		return bl_fail(e, "blade %d: lumped = %d: must be 0 (consistent mass) or 1 (lumped)", j, b->lumped);
-	return check_blade_ext(b, j, e);
+	return check_blade_ext(b, j, e) || bl_ground_check(b, j, e) ? -1 : 0;
 }
 
 static int check_friction(const bl_friction_def *f, int k, bl_err *e)
@@ -206,7 +211,7 @@ static int check_size(const bl_model *m, bl_err *e)
 {
 	double dofs = m->nfric;
 	for (int j = 0; j < m->nblades; j++)
-		dofs += 3.0 * m->blades[j].nel;
+		dofs += m->blades[j].oscillator ? 1.0 : 3.0 * m->blades[j].nel;
 	if (dofs * SYS_BYTES_PER_DOF > SYS_BYTES_MAX)
 		return bl_fail(e, "model of %d blades: %.3g degrees of freedom need about %.3g GB to assemble and "
 			       "integrate: too large (the limit is %.0f GB, about %.3g dofs); use fewer blades or "
@@ -257,7 +262,7 @@ int bl_model_check_params(const bl_model *m, bl_err *e)
 		return bl_fail(e, "speed n = %g rpm: must be >= 0", m->rpm);
 	if (!(m->pitch > 0 && m->pitch <= 2 * M_PI))
 		return bl_fail(e, "blade pitch = %g rad: must be in (0, 2 pi]", m->pitch);
-	return check_excitation(&m->exc, m->nblades, e);
+	return check_excitation(&m->exc, m->nblades, e) || bl_base_check(m, e) ? -1 : 0;
 }
 
 int bl_model_check(const bl_model *m, bl_err *e)

@@ -21,6 +21,11 @@ static void *dup(const void *p, size_t n)
 int bl_blade_def_copy(bl_blade_def *dst, const bl_blade_def *src)
 {
 	*dst = *src;
+	if (src->nel == 0) {   /* a lumped oscillator: no elements */
+		dst->len = NULL;
+		dst->sec = NULL;
+		return 0;
+	}
 	dst->len = malloc((size_t)src->nel * sizeof *dst->len);
 	dst->sec = malloc((size_t)src->nel * sizeof *dst->sec);
 	if (!dst->len || !dst->sec) {

@@ -1,7 +1,8 @@
 /* bl_signal.c: signal names (bl_signal.h) parsed against a system, and
  * their values from a state: a dof or its velocity, the sensor's
  * v + e phi, a contact's slip, friction or normal force, the sum of the
- * excitation forces on a blade, an energy term. */
+ * excitation forces on a blade, an energy term, the base motion of a
+ * lumped oscillator. */
 #include "bl_signal.h"
 
 #include <ctype.h>
@@ -58,6 +59,9 @@ static int dof_signal(const bl_system *sys, const char *pre, long b, long node, 
 			return bl_fail(e, "signal '%s': no blade %ld (the model has blades 1 ... %d)", sig->name, b,
 				       sys->nblades);
 		const bl_blade_dofs *bd = &sys->blades[b - 1];
+		if (bd->shroud_psi < 0 && c > 0)
+			return bl_fail(e, "signal '%s': blade %ld is a lumped oscillator: it has v and vdot only (no %s)",
+				       sig->name, b, q[c]);
 		if (node == 0)
 			node = bd->nnodes;
 		if (node < 1 || node > bd->nnodes)
@@ -89,9 +93,12 @@ static int element_signal(const bl_system *sys, const char *pre, long k, bl_sign
 	static const char *const unit[] = { "m/s", "N", "N" };
 	for (int i = 0; i < 3; i++) {
 		size_t n = strlen(p[i]);
-		if (strncmp(pre, p[i], n) != 0 || (pre[n] != 'A' && pre[n] != 'B') || pre[n + 1])
+		if (strncmp(pre, p[i], n) != 0 || (pre[n] != 'A' && pre[n] != 'B' && pre[n] != 'G') || pre[n + 1])
 			continue;
 		int c = find_contact(sys, k, pre[n]);
+		if (c < 0 && pre[n] == 'G')
+			return bl_fail(e, "signal '%s': blade %ld has no ground contact (the model has blades 1 ... %d; "
+				       "add one with 'ground blade=%ld ...')", sig->name, k, sys->nblades, k);
 		if (c < 0)
 			return bl_fail(e, "signal '%s': no friction element %ld (the model has %d)", sig->name, k,
 				       sys->nelements);
@@ -103,9 +110,22 @@ static int element_signal(const bl_system *sys, const char *pre, long k, bl_sign
 	return 0;
 }
 
-/* forceB and vsB: 1 if it is one, 0 if not, -1 with e set. */
+/* forceB, vsB, baseB, basedotB: 1 if it is one, 0 if not, -1 with e set. */
 static int blade_signal(const bl_system *sys, const char *pre, long num, bl_signal *sig, bl_err *e)
 {
+	int isbase = strcmp(pre, "base") == 0, isbased = strcmp(pre, "basedot") == 0;
+	if (isbase || isbased) {
+		if (num < 1 || num > sys->nblades)
+			return bl_fail(e, "signal '%s': no blade %ld (the model has blades 1 ... %d)", sig->name, num,
+				       sys->nblades);
+		if (!sys->base.on || sys->blades[num - 1].shroud_psi >= 0)
+			return bl_fail(e, "signal '%s': blade %ld has no base excitation (excite base ... on lumped "
+				       "oscillators)", sig->name, num);
+		sig->kind = isbase ? BL_SIG_BASE : BL_SIG_BASED;
+		sig->index = num - 1;
+		sig->unit = isbase ? "m" : "m/s";
+		return 1;
+	}
 	int isforce = strcmp(pre, "force") == 0, issensor = strcmp(pre, "vs") == 0;
 	if (!isforce && !issensor)
 		return 0;
@@ -145,7 +165,7 @@ int bl_signal_parse(const bl_system *sys, const char *name, bl_signal *sig, bl_e
 	if (r == 0)
 		return bl_fail(e, "unknown signal '%s': expected vB psiB phiB (shroud of blade B), vsB (its sensor), "
 			       "vB_N (node N), vdotB ..., veK, slipAK slipBK ftAK ftBK nAK nBK (friction element K), "
-			       "forceB, or ekin epot work visc fric balance", name);
+			       "slipGB ftGB nGB (ground contact of blade B), forceB, baseB basedotB, or ekin epot work visc fric balance", name);
 	return 0;
 }
 
@@ -193,10 +213,17 @@ double bl_signal_value(const bl_signal *sig, const bl_system *sys, double t, con
 		return sys->contacts[sig->index].normal;
 	case BL_SIG_SENSOR: {
 		const bl_blade_dofs *b = &sys->blades[sig->index];
-		return q[b->shroud_v] + b->sensor_offset * q[b->shroud_phi];
+		return b->shroud_phi < 0 ? q[b->shroud_v] : q[b->shroud_v] + b->sensor_offset * q[b->shroud_phi];
 	}
 	case BL_SIG_FORCE:
 		return force_sum(sys, sig->index, t);
+	case BL_SIG_BASE:
+		return bl_base_u(&sys->base, t, NULL);
+	case BL_SIG_BASED: {
+		double ud;
+		bl_base_u(&sys->base, t, &ud);
+		return ud;
+	}
 	case BL_SIG_ENERGY:
 	default: {
 		const double v[NENERGY] = { e->kin, e->pot, e->work, e->visc, e->fric, e->balance };

@@ -306,7 +306,7 @@ static void state_name(const bl_system *s, int64_t k, char *buf, size_t len)
 	static const char *const rate[] = { "velocity dv/dt", "rate dpsi/dt", "rate dphi/dt" };
 	for (int b = 0; b < s->nblades; b++) {
 		const bl_blade_dofs *bd = &s->blades[b];
-		if (d < bd->first || d >= bd->first + 3 * (int64_t)bd->nnodes)
+		if (d < bd->first || d >= bd->first + bl_blade_nd(bd))
 			continue;
 		int node = (int)((d - bd->first) / 3) + 1, c = (int)((d - bd->first) % 3);
 		if (node == bd->nnodes)
