@@ -206,6 +206,8 @@ int bl_campbell(const bl_model *m, const double *rpm, int nrpm, int nmodes, doub
 /* Makes b a lumped oscillator of mass m, stiffness k and damping c to its
  * base (bl_blade_def.oscillator), clearing b first (b's arrays freed). */
 void bl_blade_oscillator(bl_blade_def *b, double m, double k, double c);
+/* Its parameters (messages name no blade). */
+int bl_blade_oscillator_check(const bl_blade_def *b, bl_err *e);
 /* u(t) = U sin(2 pi f t): one harmonic, so the equivalent force on an
  * oscillator is U sqrt(k^2 + (c 2 pi f)^2) sin(2 pi f t - phase), phase =
  * -atan2(c 2 pi f, k): a harmonic force (harmonic balance takes it). */

@@ -7,6 +7,7 @@
  * elements' springs k_e and contacts act on its v, and, as it has no twist,
  * the contacts' arm terms drop. */
 #include <math.h>
+#include <stdio.h>
 #include <string.h>
 #include "model/bl_lumped.h"
 
@@ -35,21 +36,31 @@ int bl_oscillator_add(const bl_blade_def *b, int64_t v, bl_triplet *M, bl_triple
 
 int bl_oscillator_check(const bl_blade_def *b, int j, bl_err *e)
 {
+	char w[48];
+	if (j > 0)
+		snprintf(w, sizeof w, "blade %d (lumped oscillator)", j);
+	else
+		snprintf(w, sizeof w, "lumped oscillator");
 	if (!POS(b->osc_m))
-		return bl_fail(e, "blade %d (lumped oscillator): mass m = %g kg: must be > 0", j, b->osc_m);
+		return bl_fail(e, "%s: mass m = %g kg: must be > 0", w, b->osc_m);
 	if (!NONNEG(b->osc_k))
-		return bl_fail(e, "blade %d (lumped oscillator): stiffness k = %g N/m: must be >= 0", j, b->osc_k);
+		return bl_fail(e, "%s: stiffness k = %g N/m: must be >= 0", w, b->osc_k);
 	if (!NONNEG(b->osc_c))
-		return bl_fail(e, "blade %d (lumped oscillator): damping c = %g N s/m: must be >= 0", j, b->osc_c);
+		return bl_fail(e, "%s: damping c = %g N s/m: must be >= 0", w, b->osc_c);
 	if (b->nel != 0)
-		return bl_fail(e, "blade %d (lumped oscillator): %d beam elements: an oscillator has none", j, b->nel);
+		return bl_fail(e, "%s: %d beam elements: an oscillator has none", w, b->nel);
 	if (!isfinite(b->dm) || b->osc_m + b->dm <= 0)
-		return bl_fail(e, "blade %d (lumped oscillator): detuning mass dm = %g kg: must be finite and > -m = "
-			       "%g kg (the mass stays > 0)", j, b->dm, -b->osc_m);
+		return bl_fail(e, "%s: detuning mass dm = %g kg: must be finite and > -m = "
+			       "%g kg (the mass stays > 0)", w, b->dm, -b->osc_m);
 	if (!NONNEG(b->cq))
-		return bl_fail(e, "blade %d: quadratic drag c_q = %g kg/m: must be >= 0 (0: none)", j, b->cq);
+		return bl_fail(e, "%s: quadratic drag c_q = %g kg/m: must be >= 0 (0: none)", w, b->cq);
 	if (b->sensor_offset != 0)
-		return bl_fail(e, "blade %d (lumped oscillator): sensor offset e = %g m: an oscillator has no twist "
-			       "phi for the offset to see; e must be 0", j, b->sensor_offset);
+		return bl_fail(e, "%s: sensor offset e = %g m: an oscillator has no twist "
+			       "phi for the offset to see; e must be 0", w, b->sensor_offset);
 	return 0;
+}
+
+int bl_blade_oscillator_check(const bl_blade_def *b, bl_err *e)
+{
+	return bl_oscillator_check(b, 0, e);
 }

@@ -164,6 +164,11 @@ lfi_status sh_cmd_friction(lfi_interp *in, int argc, char **argv, void *client);
 lfi_status sh_cmd_damping(lfi_interp *in, int argc, char **argv, void *client);
 lfi_status sh_cmd_speed(lfi_interp *in, int argc, char **argv, void *client);
 lfi_status sh_cmd_excite(lfi_interp *in, int argc, char **argv, void *client);
+lfi_status sh_cmd_lumped(lfi_interp *in, int argc, char **argv, void *client);
+lfi_status sh_cmd_ground(lfi_interp *in, int argc, char **argv, void *client);
+/* law= and its parameters (the keys of sh_keys_friction) into out, keys
+ * not given from cur (sh_bl_cmd_model.c). */
+lfi_status sh_friction_law_keys(lfi_interp *in, lfi_keys *k, const bl_law *cur, bl_law *out);
 lfi_status sh_cmd_show(lfi_interp *in, int argc, char **argv, void *client);
 lfi_status sh_cmd_reset(lfi_interp *in, int argc, char **argv, void *client);
 lfi_status sh_cmd_modes(lfi_interp *in, int argc, char **argv, void *client);
@@ -188,6 +193,8 @@ extern const lfi_keyspec sh_keys_friction_element[];
 extern const lfi_keyspec sh_keys_friction[];
 extern const lfi_keyspec sh_keys_damping[];
 extern const lfi_keyspec sh_keys_speed[];
+extern const lfi_keyspec sh_keys_lumped[];
+extern const lfi_keyspec sh_keys_ground[];
 extern const lfi_keyspec sh_keys_excite[];
 extern const lfi_keyspec sh_keys_modes[];
 extern const lfi_keyspec sh_keys_campbell[];

@@ -116,6 +116,7 @@ static bl_model *row_model(lfi_interp *in, sh_session *s, char **names, int nn, 
 	m->rpm = old->rpm;
 	m->pitch = pitch;
 	m->exc = old->exc;
+	m->base = old->base;
 	old->exc.tab_t = old->exc.tab_f = NULL; /* the table moves to the new model */
 	old->exc.ntab = 0;
 	if (old->exc.kind == BL_EXC_TABLE)
@@ -488,4 +489,12 @@ lfi_status sh_cmd_speed(lfi_interp *in, int argc, char **argv, void *client)
 		s->model->rpm = rpm;
 	lfi_keys_free(k);
 	return st;
+}
+
+lfi_status sh_friction_law_keys(lfi_interp *in, lfi_keys *k, const bl_law *cur, bl_law *out)
+{
+	int law;
+	if (lfi_keys_enum(in, k, "law", LAW_PAPER, &law) || friction_keys_fit(in, k, law))
+		return LFI_ERROR;
+	return friction_law(in, k, law, cur, out);
 }

@@ -38,6 +38,27 @@ static const char *law_text(const bl_law *l, char *buf, size_t n)
 	return buf;
 }
 
+/* Lumped oscillators, ground contacts and the base motion. */
+static void show_lumped(const bl_model *m)
+{
+	char buf[160];
+	for (int j = 0; j < m->nblades; j++) {
+		const bl_blade_def *b = &m->blades[j];
+		if (b->oscillator)
+			printf("blade_%d: lumped mass=%g stiffness=%g damping=%g\n", j + 1, b->osc_m, b->osc_k, b->osc_c);
+		if (b->ground)
+			printf("ground_%d: normal=%g arm=%g kt=%g law=%s\n", j + 1, b->ground_N, b->ground_arm,
+			       b->ground_kt, law_text(&b->ground_law, buf, sizeof buf));
+	}
+	const bl_base *u = &m->base;
+	if (!u->on)
+		return;
+	printf("base: frequency=%g mean=%g", u->w / (2 * M_PI), u->a0);
+	for (int h = 0; h < u->nh; h++)
+		printf(" a%d=%g b%d=%g", h + 1, u->a[h], h + 1, u->b[h]);
+	printf("\n");
+}
+
 static void show_model(const bl_model *m)
 {
 	const bl_blade_def *b = &m->blades[0];
@@ -78,6 +99,7 @@ static void show_model(const bl_model *m)
 	if (isfinite(x->t_off))
 		printf(" off=%g", x->t_off);
 	printf("\n");
+	show_lumped(m);
 }
 
 lfi_status sh_cmd_show(lfi_interp *in, int argc, char **argv, void *client)
@@ -129,6 +151,14 @@ lfi_status sh_cmd_signals(lfi_interp *in, int argc, char **argv, void *client)
 		return LFI_ERROR;
 	printf("# signal unit what\n");
 	for (int b = 0; b < sys->nblades; b++) {
+		if (sys->blades[b].shroud_psi < 0) {   /* a lumped oscillator: v only */
+			printf("v%d m displacement of blade %d (lumped oscillator, absolute)\n", b + 1, b + 1);
+			printf("force%d N excitation force on blade %d (with the base's k u + c u')\n", b + 1, b + 1);
+			if (sys->base.on)
+				printf("base%d m base displacement u of blade %d\nbasedot%d m/s its velocity u'\n",
+				       b + 1, b + 1, b + 1);
+			continue;
+		}
 		printf("v%d m shroud displacement of blade %d\n", b + 1, b + 1);
 		printf("psi%d rad shroud slope of blade %d\n", b + 1, b + 1);
 		printf("phi%d rad shroud twist of blade %d\n", b + 1, b + 1);
@@ -140,6 +170,12 @@ lfi_status sh_cmd_signals(lfi_interp *in, int argc, char **argv, void *client)
 		int k = ct->element + 1;
 		if (ct->element < 0)
 			continue;   /* drag of quadratic-damping, not a friction contact */
+		if (ct->side == 'G') {
+			printf("slipG%d m/s slip velocity at the ground contact of blade %d\n", k, k);
+			printf("ftG%d N friction force at the ground contact of blade %d\n", k, k);
+			printf("nG%d N normal force at the ground contact of blade %d\n", k, k);
+			continue;
+		}
 		printf("slip%c%d m/s slip velocity at contact %c of friction element %d\n", ct->side, k, ct->side, k);
 		printf("ft%c%d N friction force at contact %c of friction element %d\n", ct->side, k, ct->side, k);
 		printf("n%c%d N normal force at contact %c of friction element %d\n", ct->side, k, ct->side, k);

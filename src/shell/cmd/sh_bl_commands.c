@@ -79,15 +79,54 @@ const lfi_cmddef sh_bl_commands[] = {
 	  "Sets the disk speed. It brings centrifugal stiffening, spin softening, the gyroscopic "
 	  "coupling and the centrifugal pull of the friction elements.",
 	  sh_keys_speed },
+	{ "lumped", sh_cmd_lumped, NULL, NULL, "lumped NAME mass=KG stiffness=N/M ?damping=NS/M?",
+	  "Defines a blade that is a lumped oscillator: one dof v, mass m, a spring k and a damper c "
+	  "to its base (the root). row and ring take it like a beam blade: the friction elements' "
+	  "springs k_e and contacts act on its v, and as it has no twist the contacts' arm terms "
+	  "drop. Its damping is its own c: the model's damping (ratio=, alpha=, beta=) is for beam "
+	  "blades and adds nothing to it; speed brings it no centrifugal or gyroscopic terms. Its "
+	  "signals are vB and vdotB (no psi, phi or nodes); modes calls its mode bending (a "
+	  "translation along y); reduce= refuses it (nothing to reduce). Returns NAME.\n\n"
+	  "  lumped frame mass=3.0799 stiffness=1191 damping=0.669; row blades=frame count=1",
+	  sh_keys_lumped },
+	{ "ground", sh_cmd_ground, NULL, NULL,
+	  "ground ?blade=B|all? normal=N ?arm=M? ?kt=N/M? ?law=paper|tanh|coulomb|none? ?fs=F? ?fd=F? ?d=S/M? ?cr=M/S? ?f=F? ?ceps=M/S? ?eps=M/S? | ground none ?blade=B|all?",
+	  "Adds (or changes) a friction contact between a blade's shroud, or a lumped oscillator, and "
+	  "the ground, fixed, under the normal load N (newtons): the slip velocity is the absolute "
+	  "velocity v' of the shroud (plus r phi' with arm= r on a beam blade), and the friction force "
+	  "N mu(c) opposes it, with any law of the friction command (same keys, same defaults: "
+	  "law=paper is law (31)). kt= > 0 makes the contact elastic (F_t = k_t z with a bristle that "
+	  "sticks below the law's friction limit, as the contact-stiffness extension). Keys not given "
+	  "keep their values; a new contact needs normal=. Signals slipGB ftGB nGB (B the blade); its "
+	  "dissipation is in fric of the energy balance; hbm takes it if kt = 0. 'ground none' "
+	  "removes the contacts (of blade B). row and ring make new blades without ground contacts.\n\n"
+	  "  ground blade=1 normal=2 law=coulomb f=0.3 eps=1e-4",
+	  sh_keys_ground },
 	{ "excite", sh_cmd_excite, NULL, NULL,
-	  "excite harmonic amplitude=N frequency=HZ ?phase_deg=DEG? ?off=S? | excite pulses amplitude=N period=S width=S ?delay=S? ?off=S? | excite table file=PATH ?blade=B? ?off=S? | excite none",
+	  "excite harmonic amplitude=N frequency=HZ ?phase_deg=DEG? ?off=S? | excite pulses amplitude=N period=S width=S ?delay=S? ?off=S? | excite table file=PATH ?blade=B? ?off=S? | excite base amplitude=M frequency=HZ | excite base ?record=R? column=C ?harmonics=H? | excite none",
 	  "Sets the force along y on the shroud of every blade. harmonic: F0 sin(2 pi f t - j sigma) on "
 	  "blade j+1, with sigma = 2 pi f pitch / omega0 from a magnet fixed in space, or phase_deg= "
 	  "given. pulses: rectangular pulses of height F0 and width tau every period, on for t in "
 	  "[k T, k T + tau), delayed by pitch / omega0 on each next blade (or by delay=). table: "
 	  "rows 't F' read from a file (linear interpolation, 0 outside), on every blade or on blade "
 	  "B. off= switches the force off at that time (free decay). The integrator stops and "
-	  "restarts at every pulse edge, at every row of a table and at the switch-off.",
+	  "restarts at every pulse edge, at every row of a table and at the switch-off.\n\n"
+	  "base: the base (root) of every blade, which must all be lumped oscillators (lumped), moves "
+	  "by a prescribed displacement u(t); the oscillator's spring and damper pull it with k u + c u', "
+	  "and v stays its absolute displacement (the signal baseB is u, basedotB u'). With amplitude=U "
+	  "(m) and frequency=F, u = U sin(2 pi F t): exactly a harmonic force of amplitude "
+	  "U sqrt(k^2 + (c 2 pi F)^2), so hbm takes it (frc does not: the force's amplitude would have "
+	  "to follow the frequency). With column=C of a record (record=R, default the latest), u is "
+	  "the least-squares fit a0 + sum_h a_h cos(h w t) + b_h sin(h w t) of that column, h = 1 ... "
+	  "harmonics= (default 3), w refined around the largest FFT peak by minimizing the fit's "
+	  "residual; u' is the fit's exact derivative. A measured displacement is noisy: "
+	  "differencing it would amplify the noise by about w (and more at high frequency), while the "
+	  "fit keeps only the drive and its harmonics. The drive frequency, each harmonic and the rms "
+	  "residual relative to the rms of u (the noise removed) are reported on stderr. The record "
+	  "must hold at least 2 drive periods and 4 samples per coefficient. A base excitation "
+	  "replaces a force excitation and the other way round.\n\n"
+	  "  lumped frame mass=3.0799 stiffness=1191 damping=0.669; row blades=frame count=1\n"
+	  "  excite base amplitude=0.01 frequency=1",
 	  sh_keys_excite },
 	{ "show", sh_cmd_show, NULL, NULL, "show",
 	  "Prints what is defined, as name: value lines: the library (materials, sections, shrouds, "
