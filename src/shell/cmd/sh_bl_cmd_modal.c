@@ -119,6 +119,11 @@ static lfi_status shapes_output(lfi_interp *in, lfi_keys *k, const bl_system *sy
 		return LFI_ERROR;
 	if (!path)
 		return LFI_OK;
+	if (m->blades[0].oscillator) {
+		lfi_keys_error(in, k, "shapes", "blade 1 is a lumped oscillator: it has no shape along a length (its "
+			       "mode is the v of the table)");
+		return LFI_ERROR;
+	}
 	sh_afile *f = sh_afile_open(path, err, sizeof err);
 	if (!f) {
 		lfi_keys_error(in, k, "shapes", "%s", err);
