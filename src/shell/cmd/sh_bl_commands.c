@@ -113,7 +113,7 @@ const lfi_cmddef sh_bl_commands[] = {
 	  "restarts at every pulse edge, at every row of a table and at the switch-off.\n\n"
 	  "base: the base (root) of every blade, which must all be lumped oscillators (lumped), moves "
 	  "by a prescribed displacement u(t); the oscillator's spring and damper pull it with k u + c u', "
-	  "and v stays its absolute displacement (the signal baseB is u, basedotB u'). With amplitude=U "
+	  "and v stays its absolute displacement (the signal baseB is u, basedotB u'); the energy balance counts the work of k u + c u' on v' as work, and forceB is that force. With amplitude=U "
 	  "(m) and frequency=F, u = U sin(2 pi F t): exactly a harmonic force of amplitude "
 	  "U sqrt(k^2 + (c 2 pi F)^2), so hbm takes it (frc does not: the force's amplitude would have "
 	  "to follow the frequency). With column=C of a record (record=R, default the latest), u is "
