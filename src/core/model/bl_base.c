@@ -80,7 +80,7 @@ int bl_base_check(const bl_model *m, bl_err *e)
 		if (!m->blades[j].oscillator)
 			return bl_fail(e, "base excitation: blade %d is a beam blade: the base motion moves the base of "
 				       "lumped oscillators only (a beam's moving root is not modelled); define the "
-				       "blades with 'lumped'", j + 1);
+				       "blades with 'lumped', or remove the base motion with 'excite none'", j + 1);
 	if (!(b->w > 0) || !isfinite(b->w))
 		return bl_fail(e, "base excitation: frequency %g Hz: must be > 0", b->w / (2 * M_PI));
 	if (b->nh < 1 || b->nh > BL_BASE_MAX_H)
