@@ -61,6 +61,45 @@ typedef struct bl_hb bl_hb;
 bl_hb *bl_hb_new(const bl_system *s, int H, int N, bl_err *e);
 void bl_hb_free(bl_hb *hb);
 
+/* ---- cyclic symmetry: a tuned ring on one sector (bl_hb_sector*.c) ----
+ * A ring of N identical blades under F_j = F0 sin(W t - j sigma) with
+ * N sigma = 2 pi EO (EO, the engine order, an integer) has the travelling
+ * wave q_{j+1}(t) = q_j(t - sigma / W) as its steady state: harmonic h of
+ * sector j + 1 is Z_{j+1,h} = e^{-i h sigma} Z_{j,h}. Sector 0 (blade 0
+ * and friction element 0) carries every unknown. Its dynamic stiffness per
+ * harmonic is
+ *   D_h = sum_k [K_0k - (hW)^2 M_0k + i hW C_0k] e^{-i k h sigma}
+ * (the rows of sector 0, the columns of sector k, of the assembled ring);
+ * contact B of element 0 reads blade 1's dofs as blade 0's rotated, R_h =
+ * e^{-i h sigma}, and its force on them comes back rotated by R_h^H (the
+ * Galerkin projection). sigma is fixed: bl_hb_set_freq changes W only, so
+ * a continuation in f runs at a fixed engine order. Hill's method on the
+ * sector gives the multipliers of the perturbations with the same
+ * travelling-wave pattern only (harmonic h of blade j shifted by j h
+ * sigma), 2 n_sector of them, not those of every pattern of the ring. */
+/* Tolerances: EO an integer within BL_HB_EO_TOL; blades identical when
+ * their matrices, contacts and forces agree within BL_HB_TUNED_TOL of the
+ * largest entry. */
+#define BL_HB_EO_TOL 1e-9
+#define BL_HB_TUNED_TOL 1e-10
+/* The engine order of s's excitation (0 ... N-1, i.e. N sigma / 2 pi reduced
+ * mod N) if s is a ring (N >= 2 blades, N friction elements) whose blades
+ * each have one harmonic force, all of one frequency, blade j lagging by j
+ * sigma with N sigma / 2 pi an integer; else -1 with e saying why. */
+int bl_hb_engine_order(const bl_system *s, bl_err *e);
+/* That, and the ring tuned: its N sectors (blade j with element j) have the
+ * same dofs, matrices, contacts and force, shifted. The engine order or -1. */
+int bl_hb_sector_check(const bl_system *s, bl_err *e);
+/* The problem on sector 0 of a ring that passes bl_hb_sector_check (else
+ * NULL with e saying why); the same API as bl_hb_new's problem: the
+ * unknowns are sector 0's contact dofs, bl_hb_expand gives the Q of the
+ * whole ring (every blade), bl_hb_floquet 2 n_sector multipliers (see above;
+ * refused if M or C couple the sectors). */
+bl_hb *bl_hb_sector_new(const bl_system *s, int H, int N, bl_err *e);
+/* N for a sector problem, 0 for a whole one; its engine order (-1: none). */
+int bl_hb_sectors(const bl_hb *hb);
+int bl_hb_sector_order(const bl_hb *hb);
+
 int bl_hb_harmonics(const bl_hb *hb);
 int bl_hb_samples(const bl_hb *hb);
 /* Unknowns of the condensed problem, (2H+1) nc, and the contact dofs. */
@@ -89,7 +128,8 @@ void bl_hb_linear(const bl_hb *hb, double *x);
 /* r = R(x) (size bl_hb_size) and, if J is not NULL, the Jacobian dR/dx,
  * column-major, size^2. 0, or -1 if a sample is not finite. */
 int bl_hb_residual(bl_hb *hb, const double *x, double *r, double *J);
-/* Q (n (2H+1)) from the condensed solution x. */
+/* Q (n (2H+1), n the system's dofs: on a sector, every sector's) from the
+ * condensed solution x. */
 void bl_hb_expand(bl_hb *hb, const double *x, double *Q);
 /* q(t), q'(t) (n each, either may be NULL) from Q. */
 void bl_hb_state(const bl_hb *hb, const double *Q, double t, double *q, double *qd);

@@ -7,17 +7,23 @@
 #include <string.h>
 #include "steady/bl_hb_priv.h"
 
-double bl_hb_bytes(const bl_system *s, int H, int N)
+static double hb_bytes(double n, double ncont, int H, int N)
 {
-	double n = (double)s->n, nc = 3.0 * s->ncontacts, nk = 2.0 * H + 1;
+	double nc = 3.0 * ncont, nk = 2.0 * H + 1;
 	if (nc > n)
 		nc = n;
 	return 8 * (3 * n * n) + 16 * (n * n + n * (nc + 1)) + 16 * (H + 1.0) * (nc * nc + n * nc + n) +
 	       8 * 2 * (nk * nc) * (nk * nc) + 8 * 4.0 * N;
 }
 
-/* the excitation and the contacts HB can take */
-static int hb_check(const bl_system *s, int H, int N, bl_err *e)
+double bl_hb_bytes(const bl_system *s, int H, int N)
+{
+	return hb_bytes((double)s->n, s->ncontacts, H, N);
+}
+
+/* the excitation and the contacts HB can take; nsec > 0: the size of one
+ * sector of nsec */
+static int hb_check(const bl_system *s, int H, int N, int nsec, bl_err *e)
 {
 	if (H < 1 || H > BL_HB_MAX_H)
 		return bl_fail(e, "harmonics %d: must be 1 ... %d", H, BL_HB_MAX_H);
@@ -42,10 +48,11 @@ static int hb_check(const bl_system *s, int H, int N, bl_err *e)
 		if (s->contacts[k].kt > 0)
 			return bl_fail(e, "contact %d has contact stiffness (kt = %g N/m): not supported by harmonic "
 				       "balance yet", k + 1, s->contacts[k].kt);
-	double by = bl_hb_bytes(s, H, N);
+	int64_t n = nsec > 0 ? s->n / nsec : s->n;
+	double by = hb_bytes((double)n, nsec > 0 ? (double)s->ncontacts / nsec : s->ncontacts, H, N);
 	if (by > BL_HB_MAX_BYTES)
 		return bl_fail(e, "%lld dofs with %d harmonics need about %.3g GB (the limit is %.3g GB): use fewer "
-			       "harmonics or reduce=K", (long long)s->n, H, by / 1e9, BL_HB_MAX_BYTES / 1e9);
+			       "harmonics or reduce=K", (long long)n, H, by / 1e9, BL_HB_MAX_BYTES / 1e9);
 	return 0;
 }
 
@@ -59,22 +66,39 @@ static int cdof_index(bl_hb *hb, int64_t dof)
 	return hb->nc++;
 }
 
+/* dof of the system -> the problem's dof and its sector shift (a sector:
+ * dof mod n, dof / n) */
+static int64_t dof_map(const bl_hb *hb, int64_t dof, int *shift)
+{
+	*shift = hb->nsec ? (int)(dof / hb->n) : 0;
+	return hb->nsec ? dof % hb->n : dof;
+}
+
+/* the contacts of the problem: all, or on a sector those of element 0 and
+ * blade 0's drag */
+static int hb_in_problem(const bl_hb *hb, const bl_contact *c)
+{
+	return !hb->nsec || c->element == 0 || (c->element < 0 && c->blade == 0);
+}
+
 static int hb_contacts(bl_hb *hb)
 {
 	const bl_system *s = hb->sys;
-	hb->ncont = s->ncontacts;
 	hb->ct = calloc((size_t)s->ncontacts + 1, sizeof *hb->ct);
 	hb->cdof = malloc((3 * (size_t)s->ncontacts + 1) * sizeof *hb->cdof);
 	if (!hb->ct || !hb->cdof)
 		return -1;
 	for (int k = 0; k < s->ncontacts; k++) {
 		const bl_contact *c = &s->contacts[k];
-		hb_contact *t = &hb->ct[k];
+		if (!hb_in_problem(hb, c))
+			continue;
+		hb_contact *t = &hb->ct[hb->ncont++];
 		int64_t d[3] = { c->dof_v, c->dof_phi, c->dof_e };
 		double w[3] = { 1.0, c->arm, -1.0 };
 		for (int m = 0; m < 3; m++)
 			if (d[m] >= 0 && (m != 1 || c->arm != 0)) {
-				t->ci[t->nw] = cdof_index(hb, d[m]);
+				int64_t loc = dof_map(hb, d[m], &t->rot[t->nw]);
+				t->ci[t->nw] = cdof_index(hb, loc);
 				t->w[t->nw++] = w[m];
 			}
 		t->normal = c->normal;
@@ -83,10 +107,11 @@ static int hb_contacts(bl_hb *hb)
 	return 0;
 }
 
-static int hb_alloc(bl_hb *hb)
+/* dense M, C = B + G, K of the whole system */
+static int hb_dense(bl_hb *hb)
 {
 	const bl_system *s = hb->sys;
-	int64_t n = s->n, nc = hb->nc, H1 = hb->H + 1;
+	int64_t n = s->n;
 	hb->Md = bl_csc_to_dense(s->M);
 	hb->Kd = bl_csc_to_dense(s->K);
 	hb->Cd = bl_csc_to_dense(s->B);
@@ -96,6 +121,15 @@ static int hb_alloc(bl_hb *hb)
 		for (int64_t j = 0; j < s->G->n; j++)
 			for (int64_t p = s->G->p[j]; p < s->G->p[j + 1]; p++)
 				hb->Cd[s->G->i[p] + j * n] += s->G->x[p];
+	return 0;
+}
+
+static int hb_alloc(bl_hb *hb)
+{
+	const bl_system *s = hb->sys;
+	int64_t n = hb->n, nc = hb->nc, H1 = hb->H + 1;
+	if (hb->nsec ? hb_sector_blocks(hb) : hb_dense(hb))
+		return -1;
 	hb->Dcz = malloc((size_t)(H1 * nc * nc + 1) * sizeof *hb->Dcz);
 	hb->X = malloc((size_t)(H1 * n * nc + 1) * sizeof *hb->X);
 	hb->Zl = malloc((size_t)(H1 * n) * sizeof *hb->Zl);
@@ -109,9 +143,10 @@ static int hb_alloc(bl_hb *hb)
 	return hb_aft_init(hb);
 }
 
-bl_hb *bl_hb_new(const bl_system *s, int H, int N, bl_err *e)
+bl_hb *hb_new_problem(const bl_system *s, int H, int N, int eo, bl_err *e)
 {
-	if (hb_check(s, H, N, e))
+	int nsec = eo >= 0 ? s->nblades : 0;
+	if (hb_check(s, H, N, nsec, e))
 		return NULL;
 	bl_hb *hb = calloc(1, sizeof *hb);
 	if (!hb) {
@@ -122,7 +157,11 @@ bl_hb *bl_hb_new(const bl_system *s, int H, int N, bl_err *e)
 	hb->H = H;
 	hb->N = N;
 	hb->ncomp = 2 * H + 1;
-	hb->n = s->n;
+	hb->nq = s->n;
+	hb->nsec = nsec;
+	hb->eo = nsec ? eo : -1;
+	hb->sigma = nsec ? 2 * M_PI * eo / nsec : 0;
+	hb->n = nsec ? s->n / nsec : s->n;
 	hb->lam = 1;
 	if (hb_contacts(hb) || hb_alloc(hb)) {
 		bl_hb_free(hb);
@@ -136,6 +175,11 @@ bl_hb *bl_hb_new(const bl_system *s, int H, int N, bl_err *e)
 	return hb;
 }
 
+bl_hb *bl_hb_new(const bl_system *s, int H, int N, bl_err *e)
+{
+	return hb_new_problem(s, H, N, -1, e);
+}
+
 void bl_hb_free(bl_hb *hb)
 {
 	if (!hb)
@@ -143,6 +187,7 @@ void bl_hb_free(bl_hb *hb)
 	hb_aft_free(hb);
 	free(hb->ct);
 	free(hb->cdof);
+	free(hb->cpl);
 	free(hb->Md);
 	free(hb->Kd);
 	free(hb->Cd);

@@ -1,8 +1,9 @@
 /* bl_hb_aft.c: alternating frequency-time for one contact.
  *
  * The slip displacement s_X(t) = w_X^T q_c(t) has coefficients sigma =
- * sum_k w_k x[., ci_k]; its velocity has, per harmonic h, cos coefficient
- * hW sigma_s,h and sin coefficient -hW sigma_c,h. An inverse real FFT of
+ * sum_k w_k x[., ci_k] (on a sector, x[., ci_k] rotated by R_k: see
+ * bl_hb_sector.c); its velocity has, per harmonic h, cos coefficient hW
+ * sigma_s,h and sin coefficient -hW sigma_c,h. An inverse real FFT of
  * Y_h = (v_c,h - i v_s,h) / 2 gives c_j = c(t_j), t_j = j T / N (theta_j =
  * 2 pi j / N). The force of cell j, from t_j to t_{j+1}, is N times the
  * mean mbar_j of mu over c linear from c_j to c_{j+1} (bl_hb_cell.c), put
@@ -35,11 +36,12 @@ int hb_aft_init(bl_hb *hb)
 	hb->fbuf = fftw_malloc(((size_t)N / 2 + 1) * sizeof *hb->fbuf);
 	hb->sig = malloc((size_t)hb->ncomp * sizeof *hb->sig);
 	hb->sv = malloc((size_t)N * sizeof *hb->sv);
+	hb->rv = malloc((size_t)hb->ncomp * sizeof *hb->rv);
 	hb->P = malloc((size_t)hb->ncomp * hb->ncomp * sizeof *hb->P);
 	hb->P2 = malloc((size_t)hb->ncomp * hb->ncomp * sizeof *hb->P2);
 	hb->ca = malloc((size_t)N * sizeof *hb->ca);
 	hb->cb = malloc((size_t)N * sizeof *hb->cb);
-	if (!hb->tbuf || !hb->fbuf || !hb->sig || !hb->sv || !hb->P || !hb->P2 || !hb->ca || !hb->cb)
+	if (!hb->tbuf || !hb->fbuf || !hb->sig || !hb->sv || !hb->rv || !hb->P || !hb->P2 || !hb->ca || !hb->cb)
 		return -1;
 	hb->r2c = fftw_plan_dft_r2c_1d(N, hb->tbuf, hb->fbuf, FFTW_ESTIMATE);
 	hb->c2r = fftw_plan_dft_c2r_1d(N, hb->fbuf, hb->tbuf, FFTW_ESTIMATE);
@@ -56,6 +58,7 @@ void hb_aft_free(bl_hb *hb)
 	fftw_free(hb->fbuf);
 	free(hb->sig);
 	free(hb->sv);
+	free(hb->rv);
 	free(hb->P);
 	free(hb->P2);
 	free(hb->ca);
@@ -65,11 +68,13 @@ void hb_aft_free(bl_hb *hb)
 int hb_aft_slip(bl_hb *hb, const hb_contact *c, const double *x)
 {
 	int nc = hb->nc, N = hb->N;
-	for (int k = 0; k < hb->ncomp; k++) {
-		double s = 0;
-		for (int m = 0; m < c->nw; m++)
-			s += c->w[m] * x[(int64_t)k * nc + c->ci[m]];
-		hb->sig[k] = s;
+	memset(hb->sig, 0, (size_t)hb->ncomp * sizeof *hb->sig);
+	for (int m = 0; m < c->nw; m++) {   /* an entry of a sector ahead: rotated */
+		for (int k = 0; k < hb->ncomp; k++)
+			hb->rv[k] = x[(int64_t)k * nc + c->ci[m]];
+		hb_rot(hb, c->rot[m], 1, hb->rv, 1);
+		for (int k = 0; k < hb->ncomp; k++)
+			hb->sig[k] += c->w[m] * hb->rv[k];
 	}
 	memset(hb->fbuf, 0, ((size_t)N / 2 + 1) * sizeof *hb->fbuf);
 	for (int h = 1; h <= hb->H; h++) {

@@ -6,7 +6,9 @@
  * Z_lin,h = D_h^{-1} F_h. Y_h = rows c of X_h, Dc_h = Y_h^{-1} (the dynamic
  * stiffness seen at the contact dofs), F_eq,h = Dc_h Z_lin,h,c. The force
  * F0 sin(W t - phi) enters harmonic 1 as F_c - i F_s = -F0 sin phi - i F0
- * cos phi, phi = ph0 + rate f (bl_hb_phase_rule). */
+ * cos phi, phi = ph0 + rate f (bl_hb_phase_rule). On a sector of a tuned ring
+ * (bl_hb_sector.c) D_h also has the couplings to the neighbours, rotated by
+ * e^{-i k h sigma}, and only blade 0's force enters. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -22,6 +24,8 @@ static void cond_build(const bl_hb *hb, int h, double complex *D, double complex
 	double w = h * hb->W;
 	for (int64_t k = 0; k < n * n; k++)
 		D[k] = hb->Kd[k] - w * w * hb->Md[k] + I * w * hb->Cd[k];
+	if (hb->nsec)
+		hb_sector_cond_add(hb, h, D);
 	memset(R, 0, (size_t)(n * (nc + 1)) * sizeof *R);
 	for (int64_t i = 0; i < nc; i++)
 		R[hb->cdof[i] + i * n] = 1.0;
@@ -29,6 +33,8 @@ static void cond_build(const bl_hb *hb, int h, double complex *D, double complex
 		return;
 	const bl_system *s = hb->sys;
 	for (int k = 0; k < s->nforces; k++) {
+		if (hb->nsec && s->forces[k].blade != 0)
+			continue;   /* a sector: blade 0's force; the others are the wave */
 		double ph = hb->ph0[k] + hb->rate[k] * hb->f, F0 = s->forces[k].F0;
 		R[s->forces[k].dof + nc * n] += -F0 * sin(ph) - I * F0 * cos(ph);
 	}

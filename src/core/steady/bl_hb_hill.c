@@ -28,7 +28,10 @@
  * the centred copy of each exponent, whatever its frequency (the
  * "symmetric eigenvector" criterion). It costs the eigenvectors (dgeev
  * jobvr = V, about twice the eigenvalues alone). The multipliers exp(lambda
- * T) do not depend on which copy represents an exponent. */
+ * T) do not depend on which copy represents an exponent.
+ * On a sector of a tuned ring (bl_hb_sector.c) the same eigenproblem with
+ * the sector's operators gives the multipliers of the perturbations with
+ * the solution's travelling-wave pattern only. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -40,10 +43,15 @@ extern void dgeev_(const char *jobvl, const char *jobvr, const int *n, double *a
 extern void dpotrf_(const char *uplo, const int *n, double *a, const int *lda, int *info);
 extern void dpotri_(const char *uplo, const int *n, double *a, const int *lda, int *info);
 
+static double hill_bytes(double n, int H)
+{
+	double m = (2.0 * H + 1) * n;
+	return 8 * (8 * m * m + 40 * m);
+}
+
 double bl_hb_floquet_bytes(const bl_system *s, int H)
 {
-	double m = (2.0 * H + 1) * (double)s->n;
-	return 8 * (8 * m * m + 40 * m);
+	return hill_bytes((double)s->n, H);
 }
 
 /* nabla on the components: velocity coefficient (row) of a unit
@@ -81,10 +89,12 @@ static void hill_linear(const bl_hb *hb, double *L0, double *L1)
 			kron_add(hb, L1, hb->Md, k, l, 2 * d);
 		}
 	}
+	if (hb->nsec)
+		hb_sector_hill_add(hb, L0);
 }
 
 /* the contacts' terms at the condensed solution x */
-static int hill_friction(bl_hb *hb, const double *x, double *L0, double *L1, double *Fhat, double *PN)
+static int hill_friction(bl_hb *hb, const double *x, double *L0, double *L1, double *Fhat, double *PN, double *RP)
 {
 	int64_t n = hb->n, m = hb->ncomp * n;
 	int nk = hb->ncomp;
@@ -99,11 +109,14 @@ static int hill_friction(bl_hb *hb, const double *x, double *L0, double *L1, dou
 			for (int b = 0; b < t->nw; b++) {
 				int64_t i = hb->cdof[t->ci[a]], j = hb->cdof[t->ci[b]];
 				double ww = t->w[a] * t->w[b];
+				/* a sector: R_a^T P R_b (bl_hb_sector.c); R commutes with nabla */
+				hb_rot_block(hb, hb->P, t->rot[a], t->rot[b], RP);
+				hb_rot_block(hb, PN, t->rot[a], t->rot[b], RP + nk * nk);
 				for (int l = 0; l < nk; l++)
 					for (int k = 0; k < nk; k++) {
 						int64_t p = (k * n + i) + (l * n + j) * m;
-						L1[p] += ww * hb->P[k + l * nk];
-						L0[p] += ww * PN[k + l * nk];
+						L1[p] += ww * RP[k + l * nk];
+						L0[p] += ww * RP[nk * nk + k + l * nk];
 					}
 			}
 	}
@@ -222,7 +235,10 @@ static int hill_eig(const bl_hb *hb, double *A, int64_t m2, double *wr, double *
 int bl_hb_floquet(bl_hb *hb, const double *x, int want_mult, bl_hb_floquet_res *r, bl_err *e)
 {
 	memset(r, 0, sizeof *r);
-	double by = bl_hb_floquet_bytes(hb->sys, hb->H);
+	if (hb->nsec && hb_sector_mass_coupled(hb))
+		return bl_fail(e, "Hill's method on a sector: the mass or damping couples the blades (not supported): "
+			       "use stability=no");
+	double by = hill_bytes((double)hb->n, hb->H);
 	if (by > BL_HB_MAX_BYTES)
 		return bl_fail(e, "Hill's eigenproblem of %lld unknowns needs about %.3g GB (the limit is %.3g GB): "
 			       "use fewer harmonics or reduce=K", (long long)(2 * hb->ncomp * hb->n), by / 1e9,
@@ -230,11 +246,11 @@ int bl_hb_floquet(bl_hb *hb, const double *x, int want_mult, bl_hb_floquet_res *
 	int64_t m = (int64_t)hb->ncomp * hb->n, m2 = 2 * m;
 	double *L0 = calloc((size_t)(m * m), sizeof *L0), *L1 = calloc((size_t)(m * m), sizeof *L1);
 	double *A = malloc((size_t)(m2 * m2) * sizeof *A), *wr = malloc((size_t)m2 * 3 * sizeof *wr);
-	double *Fh = malloc((size_t)hb->ncomp * (hb->ncomp + 1) * sizeof *Fh);
+	double *Fh = malloc((size_t)hb->ncomp * (3 * hb->ncomp + 1) * sizeof *Fh);
 	int rc = -1, ok = L0 && L1 && A && wr && Fh;
 	if (!ok)
 		bl_fail(e, "Hill's method: out of memory");
-	else if (hill_linear(hb, L0, L1), hill_friction(hb, x, L0, L1, Fh, Fh + hb->ncomp))
+	else if (hill_linear(hb, L0, L1), hill_friction(hb, x, L0, L1, Fh, Fh + hb->ncomp, Fh + hb->ncomp * (hb->ncomp + 1)))
 		bl_fail(e, "Hill's method: the solution is not finite");
 	else if (hill_companion(hb, L0, L1, A))
 		bl_fail(e, "Hill's method: the mass matrix is not positive definite");

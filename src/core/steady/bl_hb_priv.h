@@ -7,19 +7,37 @@
 #include <fftw3.h>
 #include "bl_hb.h"
 
-/* One contact's slip row over the contact dofs: c = sum_k w[k] u[ci[k]]. */
+/* One contact's slip row over the contact dofs: c = sum_k w[k] u[ci[k]];
+ * on a sector (bl_hb_sector.c) entry k may sit rot[k] sectors ahead: its
+ * coefficients are the sector's own rotated by rot[k] h sigma. */
 typedef struct hb_contact {
 	int nw;                 /* entries, <= 3 */
 	int ci[3];              /* index into the contact dofs */
+	int rot[3];             /* sector shift of each entry (0: the sector itself) */
 	double w[3];
 	double normal;
 	const bl_law *law;
 } hb_contact;
 
+/* A coupling of the sector to the sector `shift` ahead (bl_hb_sector.c):
+ * entry (i, j) of matrix mat ('M', 'C' or 'K') between sector 0's row i and
+ * sector shift's column j. */
+typedef struct hb_cpl {
+	int i, j, shift;
+	char mat;
+	double v;
+} hb_cpl;
+
 struct bl_hb {
 	const bl_system *sys;
 	int H, N, ncomp;        /* ncomp = 2H + 1 */
-	int64_t n;
+	int64_t n;              /* dofs of the problem (a sector: its own) */
+	int64_t nq;             /* dofs of Q per component: the system's n */
+	int nsec;               /* sectors of a tuned ring solved on one (0: none) */
+	int eo;                 /* its engine order */
+	double sigma;           /* 2 pi eo / nsec */
+	int ncpl;
+	hb_cpl *cpl;            /* the sector's couplings to the others */
 	int nc;                 /* contact dofs */
 	int64_t *cdof;          /* nc */
 	int ncont;
@@ -31,6 +49,7 @@ struct bl_hb {
 	fftw_complex *fbuf;     /* N/2 + 1 */
 	fftw_plan r2c, c2r;
 	double *sig, *sv;       /* slip coefficients (ncomp), sample velocities (N) */
+	double *rv;             /* ncomp scratch: one entry's rotated coefficients */
 	double *P;              /* ncomp^2: dFhat / d(velocity coefficients) */
 	double *P2;             /* ncomp^2 scratch */
 	double *ca, *cb;        /* N: the cells' d mbar / d c_j, d mbar / d c_{j+1} */
@@ -70,5 +89,26 @@ int hb_frc_pass(bl_hb *hb, const bl_hb_frc_opts *o, bl_hb_point_fn fn, void *ctx
 /* bl_hb_resid.c: r = Dcz (x) x - Feq for any condensed matrices Dcz ((H+1)
  * nc^2) and right side Feq (ncomp nc), e.g. their derivatives in f. */
 void hb_lin_apply(const bl_hb *hb, const double complex *Dcz, const double *Feq, const double *x, double *r);
+
+/* bl_hb.c: a problem on the whole system (eo < 0) or on one sector of a
+ * tuned ring at engine order eo (checked by the caller). */
+bl_hb *hb_new_problem(const bl_system *s, int H, int N, int eo, bl_err *e);
+/* bl_hb_sector.c */
+/* v (ncomp entries, stride apart) rotated by sgn shift h sigma per harmonic
+ * h: sgn = +1 the coefficients of the sector `shift` ahead (Z e^{-i h shift
+ * sigma}), sgn = -1 the transpose (a force there brought back). */
+void hb_rot(const bl_hb *hb, int shift, double sgn, double *v, int64_t stride);
+/* out = R_sa^T P R_sb (ncomp^2, col-major) */
+void hb_rot_block(const bl_hb *hb, const double *P, int sa, int sb, double *out);
+int hb_contact_rotated(const hb_contact *c);
+/* the sector's diagonal blocks into Md, Cd, Kd and its couplings; -1 out of memory */
+int hb_sector_blocks(bl_hb *hb);
+/* adds the couplings to D_h (n x n complex) and, for Hill, to L0 */
+void hb_sector_cond_add(const bl_hb *hb, int h, double complex *D);
+void hb_sector_hill_add(const bl_hb *hb, double *L0);
+/* 1 if M or C couple the sectors (Hill's method on the sector then refused) */
+int hb_sector_mass_coupled(const bl_hb *hb);
+/* the sector's Q (stride nq) copied into every other sector, rotated */
+void hb_sector_fill(const bl_hb *hb, double *Q);
 
 #endif

@@ -1,7 +1,9 @@
 /* bl_hb_resid.c: the condensed residual R(x) = Dc x - F_eq + sum_X w_X (x)
  * Fhat_X(x), its Jacobian Dc + sum_X (w_X w_X^T) (x) dFhat_X/dsigma, the
  * whole state from x (Z = Z_lin + X F_fric,c), and its values in time.
- * Dc_h = A + i B acts on (cos, sin) as [[A, B], [-B, A]] (Z = c - i s). */
+ * Dc_h = A + i B acts on (cos, sin) as [[A, B], [-B, A]] (Z = c - i s). On a
+ * sector the entries of blade 1 come back rotated, R^T (bl_hb_sector.c),
+ * and Q is filled for every sector. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -38,17 +40,43 @@ static void lin_residual(const bl_hb *hb, const double complex *Dcz, const doubl
 	}
 }
 
-/* adds w (x) Fhat, and (w w^T) (x) (P nabla) to J */
+/* a contact with entries of a sector ahead: blocks w_a w_b R_a^T (P nabla)
+ * R_b of J (P2 the scratch) */
+static void fric_add_rotated(bl_hb *hb, const hb_contact *c, double *J)
+{
+	int nc = hb->nc, nk = hb->ncomp;
+	int64_t m = bl_hb_size(hb);
+	for (int a = 0; a < c->nw; a++)
+		for (int b = 0; b < c->nw; b++) {
+			double wab = hb->lam * c->w[a] * c->w[b];
+			hb_rot_block(hb, hb->P, c->rot[a], c->rot[b], hb->P2);
+			for (int l = 0; l < nk; l++) {
+				double *col = J + (int64_t)(l * nc + c->ci[b]) * m;
+				for (int k = 0; k < nk; k++)
+					col[k * nc + c->ci[a]] += wab * hb->P2[k + (int64_t)l * nk];
+			}
+		}
+}
+
+/* adds w (x) Fhat (R^T Fhat for an entry of a sector ahead), and (w w^T)
+ * (x) (P nabla) to J */
 static void fric_add(bl_hb *hb, const hb_contact *c, const double *Fhat, double *r, double *J)
 {
 	int nc = hb->nc, nk = hb->ncomp;
 	int64_t m = bl_hb_size(hb);
-	for (int k = 0; k < nk; k++)
-		for (int a = 0; a < c->nw; a++)
-			r[k * nc + c->ci[a]] += hb->lam * c->w[a] * Fhat[k];
+	for (int a = 0; a < c->nw; a++) {
+		memcpy(hb->rv, Fhat, (size_t)nk * sizeof *hb->rv);
+		hb_rot(hb, c->rot[a], -1, hb->rv, 1);
+		for (int k = 0; k < nk; k++)
+			r[k * nc + c->ci[a]] += hb->lam * c->w[a] * hb->rv[k];
+	}
 	if (!J)
 		return;
 	hb_aft_times_nabla(hb, hb->P);
+	if (hb_contact_rotated(c)) {
+		fric_add_rotated(hb, c, J);
+		return;
+	}
 	for (int l = 0; l < nk; l++)
 		for (int b = 0; b < c->nw; b++) {
 			double *col = J + (int64_t)(l * nc + c->ci[b]) * m;
@@ -96,9 +124,12 @@ static int fric_force(bl_hb *hb, const double *x, double *F)
 			hb_aft_force(hb, c, Fhat, NULL);
 		else
 			memset(Fhat, 0, (size_t)nk * sizeof *Fhat);
-		for (int j = 0; j < nk; j++)
-			for (int a = 0; a < c->nw; a++)
-				F[j * nc + c->ci[a]] -= c->w[a] * Fhat[j];
+		for (int a = 0; a < c->nw; a++) {
+			memcpy(hb->rv, Fhat, (size_t)nk * sizeof *hb->rv);
+			hb_rot(hb, c->rot[a], -1, hb->rv, 1);
+			for (int j = 0; j < nk; j++)
+				F[j * nc + c->ci[a]] -= c->w[a] * hb->rv[j];
+		}
 	}
 	free(Fhat);
 	return 0;
@@ -106,7 +137,7 @@ static int fric_force(bl_hb *hb, const double *x, double *F)
 
 void bl_hb_expand(bl_hb *hb, const double *x, double *Q)
 {
-	int64_t n = hb->n, nc = hb->nc;
+	int64_t n = hb->n, nc = hb->nc, nq = hb->nq;
 	double *F = malloc((size_t)(hb->ncomp * nc + 1) * sizeof *F);
 	if (F && fric_force(hb, x, F) != 0) {
 		free(F);
@@ -123,17 +154,19 @@ void bl_hb_expand(bl_hb *hb, const double *x, double *Q)
 			if (h == 0)
 				Q[i] = creal(z);
 			else {
-				Q[hb_cos(h) * n + i] = creal(z);
-				Q[hb_sin(h) * n + i] = -cimag(z);
+				Q[hb_cos(h) * nq + i] = creal(z);
+				Q[hb_sin(h) * nq + i] = -cimag(z);
 			}
 		}
 	}
 	free(F);
+	if (hb->nsec)
+		hb_sector_fill(hb, Q);
 }
 
 void bl_hb_state(const bl_hb *hb, const double *Q, double t, double *q, double *qd)
 {
-	int64_t n = hb->n;
+	int64_t n = hb->nq;
 	for (int64_t i = 0; i < n; i++) {
 		if (q)
 			q[i] = Q[i];
