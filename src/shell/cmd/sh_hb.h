@@ -33,10 +33,13 @@ typedef struct sh_hb_setup {
 	sh_signal *sig;         /* record= (or the defaults), owned */
 	bl_hb_opts newton;      /* tol=, max_iter=, the interrupt flag */
 	int quiet, stability;
+	int eo;                 /* engine order of a ring (sigma then fixed), or -1 */
 } sh_hb_setup;
 
 /* Assembles, parses harmonics= samples= tol= max_iter= record= reduce=
- * quiet= stability= and builds the problem. LFI_ERROR with the message set. */
+ * quiet= stability= sector= and builds the problem: on one sector of a
+ * tuned ring at an integer engine order unless sector=no (saying so on
+ * standard error unless quiet=yes). LFI_ERROR with the message set. */
 lfi_status sh_hb_prepare(lfi_interp *in, sh_session *s, lfi_keys *k, sh_hb_setup *u);
 void sh_hb_setup_free(sh_hb_setup *u);
 /* Signal values over one period of Q into r (rows t, signals); amp[] (if

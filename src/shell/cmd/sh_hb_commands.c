@@ -7,7 +7,7 @@
 
 const lfi_cmddef sh_hb_commands[] = {
 	{ "hbm", sh_cmd_hbm, NULL, NULL,
-	  "hbm ?name=NAME? ?harmonics=H? ?samples=N? ?tol=TOL? ?max_iter=N? ?record=LIST? ?out=FILE|-? ?reduce=K? ?stability=BOOL? ?quiet=BOOL?",
+	  "hbm ?name=NAME? ?harmonics=H? ?samples=N? ?tol=TOL? ?max_iter=N? ?record=LIST? ?out=FILE|-? ?reduce=K? ?stability=BOOL? ?sector=BOOL? ?quiet=BOOL?",
 	  "Computes the periodic steady state of the current model under its harmonic excitation by "
 	  "harmonic balance: the Fourier coefficients of harmonics 0 ... H (default 9) of every dof, "
 	  "the friction forces by alternating frequency-time with samples= points per period (default "
@@ -17,11 +17,19 @@ const lfi_cmddef sh_hb_commands[] = {
 	  "compare take it, and run init=NAME continues it in time; record= and reduce= work as for run. The Newton iterations, the residual and "
 	  "the largest Floquet multiplier by Hill's method (stability=no leaves it out; it is the "
 	  "costly part on a full model) go to standard error unless quiet=yes. Pulses, tables, "
-	  "switch-off and contact stiffness are refused. Returns NAME.\n\n"
+	  "switch-off and contact stiffness are refused. "
+	  "On a tuned ring (identical blades, reference ring=yes) whose excitation has an integer engine "
+	  "order EO = N sigma / 2 pi, the steady state is a travelling wave and is solved on one sector "
+	  "(blade 1 and friction element 1; its neighbours' harmonic h shifted in phase by h sigma), "
+	  "N times fewer unknowns, with the same results; standard error says \"sector: 1 of N blades, "
+	  "engine order EO\". record= takes the signals of every blade. sector=no solves the whole ring, "
+	  "sector=yes refuses what is not a tuned ring at an integer engine order. On a sector, Hill's "
+	  "method gives the multipliers of the perturbations with the same travelling-wave pattern only, "
+	  "not those of every pattern of the ring. Returns NAME.\n\n"
 	  "  hbm name=s quiet=yes; puts [stat peak signal=v2 run=s]",
 	  sh_keys_hbm },
 	{ "frc", sh_cmd_frc, NULL, NULL,
-	  "frc from=HZ to=HZ ?name=NAME? ?harmonics=H? ?samples=N? ?tol=TOL? ?max_iter=N? ?step=DS? ?step_max=DS? ?record=LIST? ?out=FILE|-? ?reduce=K? ?stability=BOOL? ?quiet=BOOL?",
+	  "frc from=HZ to=HZ ?name=NAME? ?harmonics=H? ?samples=N? ?tol=TOL? ?max_iter=N? ?step=DS? ?step_max=DS? ?record=LIST? ?out=FILE|-? ?reduce=K? ?stability=BOOL? ?sector=BOOL? ?quiet=BOOL?",
 	  "Computes the frequency response curve of the current model from from= to to= Hz by "
 	  "pseudo-arclength continuation of the harmonic balance of hbm (same harmonics=, samples=, "
 	  "tol=, record=, reduce=): the first point by Newton from the linear solution, then a tangent "
@@ -29,7 +37,10 @@ const lfi_cmddef sh_hb_commands[] = {
 	  "step_max=, default 0.5, in units scaled by the first amplitude and the frequency range) grown "
 	  "or cut from the corrector iterations (max_iter=, default 12), so turning points are passed. "
 	  "The excitation phase between blades follows the frequency as the magnet geometry makes it "
-	  "(unless excite phase_deg= fixed it). Each point gives the largest |x(t)| over the period of "
+	  "(unless excite phase_deg= fixed it), except on a ring whose excitation has an integer engine "
+	  "order EO = N sigma / 2 pi at the frequency excite set: there sigma stays fixed and the curve "
+	  "is the response at that engine order, as turbomachinery FRCs are; a tuned ring is then solved "
+	  "on one sector as by hbm (sector=, the same meaning). Each point gives the largest |x(t)| over the period of "
 	  "every record= signal and, unless stability=no, the largest Floquet multiplier by Hill's method "
 	  "(stable when it is at most 1). out= writes the table \"# f/Hz <signal>_amp/<unit> ... stable "
 	  "floquet_max\"; the curve is kept as a run NAME (the time column holds f; its columns <signal>_amp, stable, floquet_max and point, the point number) for table, stat and plot. "

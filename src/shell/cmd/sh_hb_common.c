@@ -1,11 +1,15 @@
 /* sh_hb_common.c: what hbm and frc share: the keys of the problem, the
- * model assembled and reduced, the signals, the phase rule of the magnet
- * (MODEL.md 6: blade j lags by j sigma, sigma = 2 pi f dtheta / omega0,
- * recomputed at every frequency unless phase_deg= was given), and one
- * period of the solution sampled into a run. */
+ * model assembled and reduced, the signals, the problem on the whole system
+ * or on one sector of a tuned ring (bl_hb_sector_new), the phase rule of
+ * the magnet (blade j lags by j sigma, sigma = 2 pi f dtheta / omega0,
+ * recomputed at every frequency unless phase_deg= was given, or the system
+ * is a ring whose sigma gives an integer engine order: an FRC then runs at
+ * that engine order, sigma fixed), and one period of the solution sampled
+ * into a run. */
 #include "sh_hb.h"
 
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -72,20 +76,41 @@ static lfi_status hb_numbers(lfi_interp *in, lfi_keys *k, sh_hb_setup *u, long l
 	return LFI_OK;
 }
 
+/* the whole system or one sector (sector= given: yes or no; absent: a
+ * sector when the system is a tuned ring at an integer engine order) */
+static lfi_status hb_build(lfi_interp *in, lfi_keys *k, sh_hb_setup *u, int H, int N)
+{
+	bl_err e = { "" }, ering = { "" };
+	int want = -1;
+	if (lfi_keys_has(k, "sector") && lfi_keys_bool(in, k, "sector", 0, &want))
+		return LFI_ERROR;
+	u->eo = bl_hb_engine_order(u->hsys, &ering);
+	int eo = want != 0 ? bl_hb_sector_check(u->hsys, &e) : -1;
+	if (want == 1 && eo < 0) {
+		lfi_keys_error(in, k, "sector", "yes needs a tuned ring under an integer engine order: %s", e.msg);
+		return LFI_ERROR;
+	}
+	if (!(u->hb = eo >= 0 ? bl_hb_sector_new(u->hsys, H, N, &e) : bl_hb_new(u->hsys, H, N, &e))) {
+		lfi_error(in, "%s", e.msg);
+		return LFI_ERROR;
+	}
+	if (eo >= 0 && !u->quiet)
+		fprintf(stderr, "sector: 1 of %d blades, engine order %d\n", u->hsys->nblades, eo);
+	return LFI_OK;
+}
+
 lfi_status sh_hb_prepare(lfi_interp *in, sh_session *s, lfi_keys *k, sh_hb_setup *u)
 {
 	long long H, N;
 	memset(u, 0, sizeof *u);
+	u->eo = -1;
 	if (hb_numbers(in, k, u, &H, &N))
 		return LFI_ERROR;
-	if (!(u->sys = sh_assemble(in, s)) || hb_signals(in, k, u))
+	if (!(u->sys = sh_assemble(in, s)) || hb_signals(in, k, u) || hb_build(in, k, u, (int)H, (int)N))
 		return LFI_ERROR;
 	bl_err e = { "" };
-	if (!(u->hb = bl_hb_new(u->hsys, (int)H, (int)N, &e))) {
-		lfi_error(in, "%s", e.msg);
-		return LFI_ERROR;
-	}
-	hb_phase_rule(s, u);
+	if (u->eo < 0)   /* a ring at an integer engine order keeps its sigma */
+		hb_phase_rule(s, u);
 	if (bl_hb_set_freq(u->hb, bl_hb_freq(u->hb), &e)) {
 		lfi_error(in, "%s", e.msg);
 		return LFI_ERROR;
