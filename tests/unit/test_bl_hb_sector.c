@@ -66,15 +66,19 @@ static int solve_at(bl_hb *hb, double f, double *Q, int *iters)
 	return rc;
 }
 
-static void test_vs_whole(int N, const double *fs, int nf)
+/* phase < 0: the magnet's sigma = pi, engine order N / 2; else the phase
+ * given, engine order eo. ns samples: the blades' time shift T eo / N must
+ * be a whole number of samples for the whole ring's AFT to be as
+ * shift-invariant as the sector's (N = 6, eo = 1 at 256 samples: 1e-5) */
+static void test_vs_whole(int N, double phase, int eo_want, int ns, const double *fs, int nf)
 {
-	bl_system *s = ring(N, 1, 0, -1);
+	bl_system *s = ring(N, 1, 0, phase);
 	bl_err e = { "" };
 	int eo = s ? bl_hb_sector_check(s, &e) : -1;
 	char nm[160];
-	snprintf(nm, sizeof nm, "sector N = %d: a tuned ring at engine order %d", N, N / 2);
-	tlib_check(eo == N / 2, nm, "engine order %d (%s)", eo, e.msg);
-	bl_hb *hs = s ? bl_hb_sector_new(s, TH, TN, &e) : NULL, *hw = s ? bl_hb_new(s, TH, TN, &e) : NULL;
+	snprintf(nm, sizeof nm, "sector N = %d: a tuned ring at engine order %d", N, eo_want);
+	tlib_check(eo == eo_want, nm, "engine order %d (%s)", eo, e.msg);
+	bl_hb *hs = s ? bl_hb_sector_new(s, TH, ns, &e) : NULL, *hw = s ? bl_hb_new(s, TH, ns, &e) : NULL;
 	snprintf(nm, sizeof nm, "sector N = %d: %d unknowns on the sector, %d on the ring", N,
 		 hs ? (int)bl_hb_size(hs) : -1, hw ? (int)bl_hb_size(hw) : -1);
 	tlib_check(hs && hw && bl_hb_sectors(hs) == N && bl_hb_size(hw) == N * bl_hb_size(hs), nm, "%s", e.msg);
@@ -89,7 +93,8 @@ static void test_vs_whole(int N, const double *fs, int nf)
 		double dmax = 0;
 		for (int64_t i = 0; i < nq; i++)
 			dmax = fmax(dmax, fabs(Qs[i] - Qw[i]));
-		snprintf(nm, sizeof nm, "sector N = %d at %g Hz: every blade's coefficients = the whole ring's", N, fs[k]);
+		snprintf(nm, sizeof nm, "sector N = %d, engine order %d at %g Hz: every blade's coefficients = the whole ring's", N,
+			 eo_want, fs[k]);
 		tlib_check(ok && dmax <= 1e-8 * qm, nm, "max |dQ| %.3g of max |Q| %.3g (%.3g; %d and %d iterations)",
 			   dmax, qm, d, is, iw);
 	}
@@ -100,10 +105,11 @@ static void test_vs_whole(int N, const double *fs, int nf)
 	bl_system_free(s);
 }
 
-/* dR/dx against central differences at a point away from the solution */
+/* dR/dx against central differences at a point away from the solution, at
+ * engine order 1 of 6 blades (rotations by h pi / 3, not signs) */
 static void test_jacobian(void)
 {
-	bl_system *s = ring(4, 1, 0, -1);
+	bl_system *s = ring(6, 1, 0, M_PI / 3);
 	bl_err e = { "" };
 	bl_hb *hb = s ? bl_hb_sector_new(s, 3, 128, &e) : NULL;
 	int64_t m = hb ? bl_hb_size(hb) : 1;
@@ -229,12 +235,13 @@ static void test_frc(void)
 	bl_system_free(s);
 }
 
-/* every multiplier of the sector is one of the whole ring's */
+/* every multiplier of the sector is one of the whole ring's, at engine
+ * order 1 of 6 blades (66 samples: a whole number per blade's shift) */
 static void test_floquet(void)
 {
-	bl_system *s = ring(4, 1, 0, -1);
+	bl_system *s = ring(6, 1, 0, M_PI / 3);
 	bl_err e = { "" };
-	bl_hb *hs = s ? bl_hb_sector_new(s, 2, 64, &e) : NULL, *hw = s ? bl_hb_new(s, 2, 64, &e) : NULL;
+	bl_hb *hs = s ? bl_hb_sector_new(s, 2, 66, &e) : NULL, *hw = s ? bl_hb_new(s, 2, 66, &e) : NULL;
 	double *Q = s ? calloc((size_t)(s->n * 5), sizeof *Q) : NULL, worst = 0;
 	bl_hb_floquet_res rs = { 0 }, rw = { 0 };
 	int ok = 0;
@@ -280,8 +287,9 @@ static void refused(bl_system *s, const char *what, const char *want)
 int main(void)
 {
 	const double f4[] = { 125.0, 128.0, 131.65, 133.0 }, f6[] = { 131.65 };
-	test_vs_whole(4, f4, 4);
-	test_vs_whole(6, f6, 1);
+	test_vs_whole(4, -1, 2, TN, f4, 4);
+	test_vs_whole(6, -1, 3, TN, f6, 1);
+	test_vs_whole(6, M_PI / 3, 1, 258, f6, 1);   /* sigma = pi / 3: the rotations are not signs */
 	test_jacobian();
 	test_frc();
 	test_floquet();
