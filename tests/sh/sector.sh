@@ -88,3 +88,22 @@ if grep -q '^hbm m: .* (12 contact dofs)' "$tmp/err" && ! grep -q '^sector:' "$t
 else
 	fail sector-mistuned-ring-solved-whole "$(head -c 300 "$tmp/err") $(head -c 100 "$tmp/out")"
 fi
+
+# the 60-blade ring on its sector: every blade recorded; at sigma = pi the
+# wave alternates, so blade 37's peak is blade 2's (half a period later)
+# and blade 2's is that of the 4-blade ring (the same alternating wave)
+"$bin" -c "reference blades=60 ring=yes; speed rpm=263.3; friction law=paper d=2
+excite harmonic amplitude=15 frequency=131.65
+hbm name=s harmonics=5 samples=256 record={v2 v37} stability=no
+puts \"60 [stat peak signal=v2 run=s] [stat peak signal=v37 run=s]\"
+$ring
+hbm name=f harmonics=5 samples=256 record={v2} stability=no quiet=yes
+puts \"4 [stat peak signal=v2 run=f]\"" >"$tmp/out" 2>"$tmp/err"
+if grep -q '^sector: 1 of 60 blades, engine order 30$' "$tmp/err" &&
+	awk '/^60 / { a = $2; b = $3 } /^4 / { c = $2 }
+	     function ab(x) { return x < 0 ? -x : x }
+	     END { exit !(a > 0 && ab(a - b) <= 1e-9 * a && ab(a - c) <= 1e-9 * a) }' "$tmp/out"; then
+	pass sector-ring60-every-blade
+else
+	fail sector-ring60-every-blade "$(tr '\n' '|' <"$tmp/out") $(head -c 300 "$tmp/err")"
+fi
