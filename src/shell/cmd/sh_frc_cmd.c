@@ -28,7 +28,7 @@ const lfi_keyspec sh_keys_frc[] = {
 	{ "reduce", LFI_KEY_INT, 0, NULL, "Craig-Bampton reduction: fixed-interface modes kept per blade" },
 	{ "stability", LFI_KEY_BOOL, 0, NULL, "Floquet multipliers by Hill's method at the first point and after each fold (default yes)" },
 	{ "stability_all", LFI_KEY_BOOL, 0, NULL, "Hill's method at every point (default no: slow on full models)" },
-	{ "sector", LFI_KEY_BOOL, 0, NULL, "a tuned ring at an integer engine order on one sector (default: whenever it is one)" },
+	{ "sector", LFI_KEY_BOOL, 0, NULL, "a tuned ring at an integer engine order on one sector (default: if it is one)" },
 	{ NULL, 0, 0, NULL, NULL }
 };
 

@@ -22,7 +22,7 @@ const lfi_keyspec sh_keys_hbm[] = {
 	{ "quiet", LFI_KEY_BOOL, 0, NULL, "no statistics line on standard error" },
 	{ "reduce", LFI_KEY_INT, 0, NULL, "Craig-Bampton reduction: fixed-interface modes kept per blade" },
 	{ "stability", LFI_KEY_BOOL, 0, NULL, "Floquet multipliers by Hill's method (default yes)" },
-	{ "sector", LFI_KEY_BOOL, 0, NULL, "a tuned ring at an integer engine order on one sector (default: whenever it is one)" },
+	{ "sector", LFI_KEY_BOOL, 0, NULL, "a tuned ring at an integer engine order on one sector (default: if it is one)" },
 	{ NULL, 0, 0, NULL, NULL }
 };
 
