@@ -9,7 +9,9 @@
  * elements per blade, the same conditions, sigma = pi fixed: engine order
  * 30) over 120 ... 145 Hz on one sector at the defaults, and on the sector
  * and the whole ring at RING_H harmonics over RING_FROM ... RING_TO Hz (the
- * whole ring at the defaults would take hours). Prints "name: value"
+ * whole ring at 1 harmonic over 120 ... 145 Hz took 364 s on this machine
+ * when shared; at the defaults it has 5 times the factorizations per
+ * frequency and a dense Newton of 3420 unknowns: an hour or more). Prints "name: value"
  * lines; wall times are the minimum of BENCH_REPEAT runs (default 3; the
  * whole ring BENCH_RING_REPEAT, default 1). */
 #include "bl_model.h"
@@ -24,7 +26,7 @@
 /* the settings of the whole 60-blade ring's curve (and the sector's beside it) */
 #define RING_H 1
 #define RING_N 64
-#define RING_FROM 128.0
+#define RING_FROM 131.0
 #define RING_TO 134.0
 
 static double now(void)
@@ -131,8 +133,9 @@ static void bench_ring60(int rep)
 	ring_frc(s, 1, 9, 1024, 120, 145, rep, &w, &res, &ps);
 	printf("hbm_ring60_sector_frc_wall_s: %.3f\nhbm_ring60_sector_frc_points: %d\n", w, res.points);
 	printf("hbm_ring60_sector_frc_peak_v2_m: %.6g\nhbm_ring60_sector_frc_peak_hz: %.4f\n", ps.peak, ps.fpeak);
-	/* the whole ring at 9 harmonics would take hours (a dense complex LU of
-	 * 960 dofs per harmonic at every corrector iteration): both at RING_H */
+	/* the whole ring at 9 harmonics would take an hour or more (a dense
+	 * complex LU of 960 dofs per harmonic at every corrector iteration):
+	 * both at RING_H */
 	printf("# the whole ring is benched at %d harmonics, %d samples, %g ... %g Hz; the sector too (_h%d lines)\n",
 	       RING_H, RING_N, RING_FROM, RING_TO, RING_H);
 	printf("hbm_ring60_full_frc_harmonics: %d\n", RING_H);

@@ -10,6 +10,7 @@
 #include "bl_model.h"
 #include "bl_hb.h"
 #include "bl_friction.h"
+#include "steady/bl_hb_priv.h"   /* hb_sector_set_system, what bl_hb_set_system calls on a sector */
 #include <complex.h>
 #include <math.h>
 #include <stdio.h>
@@ -20,8 +21,9 @@
 #define TN 256    /* samples */
 
 /* the reference ring (or row) at task-1 conditions; dm: mass added to
- * blade 2's shroud; phase >= 0: the inter-blade phase given */
-static bl_system *ring(int N, int is_ring, double dm, double phase)
+ * blade 2's shroud; phase >= 0: the inter-blade phase given; me > 0: every
+ * element's mass */
+static bl_system *ring_me(int N, int is_ring, double dm, double phase, double me)
 {
 	bl_err e = { "" };
 	bl_model *m = bl_model_reference(N, is_ring, 5, &e);
@@ -37,13 +39,21 @@ static bl_system *ring(int N, int is_ring, double dm, double phase)
 		m->exc.phase = phase;
 	}
 	m->blades[1].dm = dm;
-	for (int k = 0; k < m->nfric; k++)
+	for (int k = 0; k < m->nfric; k++) {
+		if (me > 0)
+			m->fric[k].me = me;
 		bl_law_paper(&m->fric[k].law, 0.6, 0.3, 2.0, 1e-3, &e);
+	}
 	bl_system *s = bl_assemble(m, &e);
 	if (!s)
 		fprintf(stderr, "ring: %s\n", e.msg);
 	bl_model_free(m);
 	return s;
+}
+
+static bl_system *ring(int N, int is_ring, double dm, double phase)
+{
+	return ring_me(N, is_ring, dm, phase, 0);
 }
 
 /* the steady state at f from the linear start into Q (n (2H+1)); 0 ok */
@@ -273,6 +283,37 @@ static void test_floquet(void)
 	bl_system_free(s);
 }
 
+
+/* another tuned ring swapped in (for a continuation in a model parameter:
+ * every element's mass 0.02 kg, so its normal forces and M change) gives
+ * the solution of a sector built on it; a mistuned one is refused */
+static void test_set_system(void)
+{
+	bl_system *s1 = ring(4, 1, 0, -1), *s2 = ring_me(4, 1, 0, -1, 0.02), *s3 = ring(4, 1, 0.01, -1);
+	bl_err e = { "" };
+	bl_hb *ha = s1 ? bl_hb_sector_new(s1, 3, 128, &e) : NULL, *hb = s2 ? bl_hb_sector_new(s2, 3, 128, &e) : NULL;
+	int64_t nq = s1 ? s1->n * 7 : 1;
+	double *Qa = calloc((size_t)nq, sizeof *Qa), *Qb = calloc((size_t)nq, sizeof *Qb), dmax = 0, qm = 0;
+	int ia, ib, ok = ha && hb && hb_sector_set_system(ha, s2, &e) == 0 && solve_at(ha, 131.0, Qa, &ia) == 0 &&
+			 solve_at(hb, 131.0, Qb, &ib) == 0;
+	for (int64_t i = 0; ok && i < nq; i++) {
+		dmax = fmax(dmax, fabs(Qa[i] - Qb[i]));
+		qm = fmax(qm, fabs(Qb[i]));
+	}
+	tlib_check(ok && dmax <= 1e-10 * qm, "sector: a tuned ring swapped in = a sector built on it",
+		   "max |dQ| %.3g of %.3g (%s)", dmax, qm, e.msg);
+	e.msg[0] = 0;
+	int rc = ha && s3 ? hb_sector_set_system(ha, s3, &e) : 0;
+	tlib_check(rc == -1 && strstr(e.msg, "use sector=no") && strstr(e.msg, "mistuned"),
+		   "sector: a mistuned ring swapped in is refused", "rc %d, \"%s\"", rc, e.msg);
+	free(Qa);
+	free(Qb);
+	bl_hb_free(ha);
+	bl_hb_free(hb);
+	bl_system_free(s1);
+	bl_system_free(s2);
+	bl_system_free(s3);
+}
 static void refused(bl_system *s, const char *what, const char *want)
 {
 	bl_err e = { "" };
@@ -293,6 +334,7 @@ int main(void)
 	test_jacobian();
 	test_frc();
 	test_floquet();
+	test_set_system();
 	refused(ring(4, 0, 0, -1), "a row", "not a ring");
 	refused(ring(4, 1, 0.01, -1), "a mistuned ring", "mistuned");
 	refused(ring(4, 1, 0, 1.0), "a non-integer engine order", "is not an integer");

@@ -78,7 +78,7 @@ static int64_t dof_map(const bl_hb *hb, int64_t dof, int *shift)
  * blade 0's drag */
 static int hb_in_problem(const bl_hb *hb, const bl_contact *c)
 {
-	return !hb->nsec || c->element == 0 || (c->element < 0 && c->blade == 0);
+	return !hb->nsec || hb_sector_contact(c);
 }
 
 static int hb_contacts(bl_hb *hb)

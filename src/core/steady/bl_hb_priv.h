@@ -110,5 +110,11 @@ void hb_sector_hill_add(const bl_hb *hb, double *L0);
 int hb_sector_mass_coupled(const bl_hb *hb);
 /* the sector's Q (stride nq) copied into every other sector, rotated */
 void hb_sector_fill(const bl_hb *hb, double *Q);
+/* a contact of sector 0 (element 0's, blade 0's drag) */
+int hb_sector_contact(const bl_contact *c);
+/* bl_hb_set_system on a sector: s must be a tuned ring of the same size at
+ * the same engine order; the blocks, couplings and contacts rebuilt, the
+ * condensation redone. 0, or -1 with e (hb unchanged if refused) */
+int hb_sector_set_system(bl_hb *hb, const bl_system *s, bl_err *e);
 
 #endif

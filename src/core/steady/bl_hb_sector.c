@@ -143,3 +143,60 @@ void hb_sector_fill(const bl_hb *hb, double *Q)
 			hb_rot(hb, j, 1, v, nq);
 		}
 }
+
+int hb_sector_contact(const bl_contact *c)
+{
+	return c->element == 0 || (c->element < 0 && c->blade == 0);
+}
+
+/* the sector's contacts' arms, normal forces and laws from s */
+static void sector_contacts_update(bl_hb *hb, const bl_system *s)
+{
+	int idx = 0;
+	for (int k = 0; k < s->ncontacts; k++) {
+		const bl_contact *c = &s->contacts[k];
+		if (!hb_sector_contact(c))
+			continue;
+		hb_contact *t = &hb->ct[idx++];
+		int64_t d[3] = { c->dof_v, c->dof_phi, c->dof_e };
+		for (int m = 0, a = 0; m < 3; m++)
+			if (d[m] >= 0 && (m != 1 || c->arm != 0)) {
+				if (m == 1)
+					t->w[a] = c->arm;
+				a++;
+			}
+		t->normal = c->normal;
+		t->law = c->law;
+	}
+}
+
+int hb_sector_set_system(bl_hb *hb, const bl_system *s, bl_err *e)
+{
+	bl_err why = { "" };
+	int eo = bl_hb_sector_check(s, &why);
+	if (eo != hb->eo || s->n != hb->nq || s->nblades != hb->nsec || s->ncontacts != hb->sys->ncontacts)
+		return bl_fail(e, "harmonic balance on a sector: the new system is not a tuned ring of %d blades at engine "
+			       "order %d (%s): use sector=no", hb->nsec, hb->eo, eo < 0 ? why.msg : "another size or order");
+	for (int k = 0; k < s->ncontacts; k++)
+		if ((s->contacts[k].arm != 0) != (hb->sys->contacts[k].arm != 0) ||
+		    s->contacts[k].dof_v != hb->sys->contacts[k].dof_v)
+			return bl_fail(e, "harmonic balance on a sector: contact %d of the new system is on other dofs", k + 1);
+	double *M = hb->Md, *C = hb->Cd, *K = hb->Kd;
+	hb_cpl *cp = hb->cpl;
+	const bl_system *old = hb->sys;
+	hb->sys = s;
+	if (hb_sector_blocks(hb)) {
+		free(hb->Md);
+		free(hb->Cd);
+		free(hb->Kd);
+		free(hb->cpl);
+		hb->Md = M, hb->Cd = C, hb->Kd = K, hb->cpl = cp, hb->sys = old;
+		return bl_fail(e, "harmonic balance: out of memory");
+	}
+	free(M);
+	free(C);
+	free(K);
+	free(cp);
+	sector_contacts_update(hb, s);
+	return bl_hb_set_freq(hb, hb->f, e);
+}
