@@ -140,7 +140,7 @@ static void bench_ring60(int rep)
 	       RING_H, RING_N, RING_FROM, RING_TO, RING_H);
 	printf("hbm_ring60_full_frc_harmonics: %d\n", RING_H);
 	ring_frc(s, 1, RING_H, RING_N, RING_FROM, RING_TO, rep, &w, &res, &p1);
-	printf("hbm_ring60_sector_frc_h%d_wall_s: %.3f\nhbm_ring60_sector_frc_h%d_points: %d\n", RING_H, w, RING_H,
+	printf("hbm_ring60_sector_frc_h%d_wall_s: %.4f\nhbm_ring60_sector_frc_h%d_points: %d\n", RING_H, w, RING_H,
 	       res.points);
 	ring_frc(s, 0, RING_H, RING_N, RING_FROM, RING_TO, rr, &w, &res, &pf);
 	printf("hbm_ring60_full_frc_wall_s: %.3f\nhbm_ring60_full_frc_points: %d\n", w, res.points);
