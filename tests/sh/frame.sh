@@ -80,3 +80,5 @@ bad reduce-oscillator 'lumped oscillator' 'lumped a mass=1 stiffness=10; row bla
 excite harmonic amplitude=1 frequency=1; run duration=0.01 reduce=1'
 bad base-keys "does not belong to 'excite base" 'lumped a mass=1 stiffness=10; row blades=a count=1
 excite base amplitude=0.01 frequency=1 period=2'
+bad frc-base "frc: a base excitation's force k u + c u' changes with the frequency, and frc does not follow that" 'lumped a mass=1 stiffness=10; row blades=a count=1
+excite base amplitude=0.01 frequency=1; frc from=0.5 to=1.5'

@@ -63,6 +63,8 @@ static void contacts_update(bl_hb *hb, const bl_system *s)
 
 int bl_hb_set_system(bl_hb *hb, const bl_system *s, bl_err *e)
 {
+	if (hb->nsec)   /* a sector problem holds the sector's matrices and contacts */
+		return hb_sector_set_system(hb, s, e);
 	if (same_structure(hb, s, e))
 		return -1;
 	double *M = bl_csc_to_dense(s->M), *K = bl_csc_to_dense(s->K), *C = damping_dense(s);

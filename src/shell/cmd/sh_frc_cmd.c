@@ -30,6 +30,7 @@ const lfi_keyspec sh_keys_frc[] = {
 	{ "reduce", LFI_KEY_INT, 0, NULL, "Craig-Bampton reduction: fixed-interface modes kept per blade" },
 	{ "stability", LFI_KEY_BOOL, 0, NULL, "Floquet multipliers by Hill's method at the first point and after each fold (default yes)" },
 	{ "stability_all", LFI_KEY_BOOL, 0, NULL, "Hill's method at every point (default no: slow on full models)" },
+	{ "sector", LFI_KEY_BOOL, 0, NULL, "a tuned ring at an integer engine order on one sector (default: if it is one)" },
 	{ NULL, 0, 0, NULL, NULL }
 };
 
@@ -202,6 +203,14 @@ static lfi_status frc_run(lfi_interp *in, sh_session *s, lfi_keys *k, sh_hb_setu
 	sh_frc_param par = { 0 };
 	if (frc_opts(in, k, u, &o) || sh_frc_param_setup(in, k, s, u, &o, &par)) {
 		sh_frc_param_free(&par);
+		return LFI_ERROR;
+	}
+	if (u->sys->base.on && (par.kind == SH_FRC_FREQUENCY || par.kind == SH_FRC_AMPLITUDE)) {
+		sh_frc_param_free(&par);
+		lfi_error(in, "frc: a base excitation's force k u + c u' changes with the frequency, and frc "
+			  "does not follow that (nor its amplitude): solve hbm at each frequency instead, "
+			  "foreach f {...} {excite base amplitude=U frequency=$f; hbm ...}; param=pull, me and "
+			  "speed work");
 		return LFI_ERROR;
 	}
 	snprintf(r->xname, sizeof r->xname, "%s", par.name);   /* table and plot: f/Hz, pull/N, ... */

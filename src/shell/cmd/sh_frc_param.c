@@ -43,7 +43,7 @@ static void param_phase(const sh_frc_param *pp, bl_hb *hb, const bl_system *h)
 {
 	const bl_model *m = pp->model;
 	for (int k = 0; k < h->nforces; k++)
-		if (m->exc.phase_given || !(h->omega0 > 0))
+		if (m->exc.phase_given || !(h->omega0 > 0) || h->base.on)
 			bl_hb_phase_rule(hb, k, h->forces[k].phase, 0.0);
 		else
 			bl_hb_phase_rule(hb, k, 0.0, h->forces[k].blade * 2 * M_PI * m->pitch / h->omega0);
