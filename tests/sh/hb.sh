@@ -104,4 +104,29 @@ else
 fi
 "$bin" -c "$model; excite harmonic amplitude=15 frequency=140; hbm name=s quiet=yes stability=no reduce=4; run init=s duration=0.01 quiet=yes" >/dev/null 2>"$tmp/err"
 grep -q 'reduce= differs' "$tmp/err" && pass hb-run-init-reduced-refused || fail hb-run-init-reduced-refused "$(head -c 200 "$tmp/err")"
+
+# a heavy normal load (pull 20 N, the couple stuck in the micro-slip branch):
+# neither the linear start nor the homotopy reaches it, Newton from zero slip
+# does; its peak against a run of 1 s (to 1e-4 of steady), and the
+# convergence check quiet (no change from 7 to 9 harmonics)
+"$bin" -c "$model; excite harmonic amplitude=15 frequency=131.65; friction-element pull=20
+hbm name=s record={v2} stability=no
+run name=r duration=1 rtol=1e-8 atol=1e-13 record={v2} quiet=yes
+puts \"[stat peak signal=v2 run=s] [stat peak signal=v2 run=r last=0.0076]\"" >"$tmp/out" 2>"$tmp/err"
+if awk '{ exit !(NF == 2 && ($1 - $2)^2 < (2e-4 * $2)^2) }' "$tmp/out" && ! grep -q warning "$tmp/err" &&
+	grep -q 'peaks 0 % from 7 harmonics' "$tmp/err"; then
+	pass hb-stuck-start
+else
+	fail hb-stuck-start "$(cat "$tmp/out") $(head -c 400 "$tmp/err")"
+fi
+
+# partly stuck (pull 10 N): the 9-harmonic balance is 10 % below the time
+# integration (7.53e-6 m); the check says the peaks still move with H
+"$bin" -c "$model; excite harmonic amplitude=15 frequency=131.65; friction-element pull=10
+hbm name=s record={v2} stability=no quiet=yes" >"$tmp/out" 2>"$tmp/err"
+if grep -q '^warning: hbm: the peaks change by [0-9.]* % from 7 to 9 harmonics: the balance has not converged' "$tmp/err"; then
+	pass hb-convergence-warning
+else
+	fail hb-convergence-warning "$(head -c 400 "$tmp/err")"
+fi
 exit 0

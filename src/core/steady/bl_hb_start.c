@@ -3,7 +3,11 @@
  * in the friction forces, R_s(x) = Dc x - F_eq + s sum_X w_X (x) Fhat_X(x),
  * from s = 0 (the linear solution, exact) to s = 1, each step solved by
  * Newton from the secant predictor of the last two, the step in s grown
- * after a success and halved after a failure. */
+ * after a success and halved after a failure. Last, Newton from x = 0: its
+ * first step solves the problem linearized at zero slip, where the
+ * contacts act as the dampers N mu'(0) of their laws' micro-slip branch
+ * (law (31): N F_r / c_r), the stuck solution a heavy normal load gives
+ * (the couple at 10 N pull: neither start above reaches it). */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -60,5 +64,16 @@ int bl_hb_solve_start(bl_hb *hb, double *x, const bl_hb_opts *o, bl_hb_stats *st
 	bl_hb_linear(hb, x);
 	if (bl_hb_solve(hb, x, o, st, e) == 0 || st->interrupted)
 		return st->interrupted ? -1 : 0;
-	return start_homotopy(hb, x, o, st, e);   /* counts the iterations above too */
+	int iters = st->iters;
+	if (start_homotopy(hb, x, o, st, e) == 0 || st->interrupted)   /* counts the iterations above too */
+		return st->interrupted ? -1 : 0;
+	iters = st->iters;
+	bl_err e0 = { "" };
+	memset(x, 0, (size_t)bl_hb_size(hb) * sizeof *x);
+	if (bl_hb_solve(hb, x, o, st, &e0) == 0) {
+		st->iters += iters;
+		return 0;
+	}
+	st->iters += iters;
+	return -1;   /* e: the homotopy's failure */
 }

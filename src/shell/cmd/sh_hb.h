@@ -45,5 +45,11 @@ void sh_hb_setup_free(sh_hb_setup *u);
 /* Signal values over one period of Q into r (rows t, signals); amp[] (if
  * not NULL) gets max |x(t)| of each signal. 0, or -1 out of memory. */
 int sh_hb_period(const sh_hb_setup *u, const double *Q, sh_run *r, double *amp);
+/* hbm's convergence check (sh_hb_common.c): the largest relative change of
+ * the record= peaks from *Hc = H - SH_HB_CONV_DH harmonics to H, at the
+ * solution x (Q expanded); NAN if none. hbm warns above SH_HB_CONV_WARN. */
+#define SH_HB_CONV_DH 2
+#define SH_HB_CONV_WARN 0.005
+double sh_hb_conv(sh_session *s, sh_hb_setup *u, const double *x, const double *Q, int *Hc);
 
 #endif

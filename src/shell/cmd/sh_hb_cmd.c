@@ -23,6 +23,7 @@ const lfi_keyspec sh_keys_hbm[] = {
 	{ "reduce", LFI_KEY_INT, 0, NULL, "Craig-Bampton reduction: fixed-interface modes kept per blade" },
 	{ "stability", LFI_KEY_BOOL, 0, NULL, "Floquet multipliers by Hill's method (default yes)" },
 	{ "sector", LFI_KEY_BOOL, 0, NULL, "a tuned ring at an integer engine order on one sector (default: if it is one)" },
+	{ "check", LFI_KEY_BOOL, 0, NULL, "solve again with H-2 harmonics and report the peaks' change (default yes)" },
 	{ NULL, 0, 0, NULL, NULL }
 };
 
@@ -104,14 +105,34 @@ static lfi_status hbm_keep(lfi_interp *in, sh_session *s, sh_hb_setup *u, const 
 }
 
 static void hbm_report(const char *name, const sh_hb_setup *u, const bl_hb_stats *st, const bl_hb_floquet_res *fl,
-		       double wall)
+		       double conv, int Hc, double wall)
 {
 	fprintf(stderr, "hbm %s: f = %g Hz, %d harmonics, %d samples, %lld unknowns (%d contact dofs), %d newton "
 		"iterations, residual %.3g", name, bl_hb_freq(u->hb), bl_hb_harmonics(u->hb), bl_hb_samples(u->hb),
 		(long long)bl_hb_size(u->hb), bl_hb_ncdof(u->hb), st->iters, st->resid);
 	if (fl->stable >= 0)
 		fprintf(stderr, ", floquet max %.6g (%s)", fl->mult_max, fl->stable ? "stable" : "unstable");
+	if (!isnan(conv))
+		fprintf(stderr, ", peaks %.2g %% from %d harmonics", 100 * conv, Hc);
 	fprintf(stderr, ", %.3g s wall\n", wall);
+}
+
+/* check=: the change of the peaks from H - 2 harmonics, warned above
+ * SH_HB_CONV_WARN even with quiet=yes */
+static double hbm_check(lfi_interp *in, lfi_keys *k, sh_session *s, sh_hb_setup *u, const double *x,
+			const double *Q, int *Hc, int *bad)
+{
+	int check;
+	*Hc = 0;
+	if ((*bad = lfi_keys_bool(in, k, "check", 1, &check) != LFI_OK) || !check)
+		return NAN;
+	double conv = sh_hb_conv(s, u, x, Q, Hc);
+	if (conv > SH_HB_CONV_WARN)
+		fprintf(stderr, "warning: hbm: the peaks change by %.3g %% from %d to %d harmonics: the balance has not "
+			"converged in the harmonics (a contact near sticking slips in short bursts?) and may be off "
+			"by more; raise harmonics= and samples=, or check it with run steady=\n", 100 * conv, *Hc,
+			bl_hb_harmonics(u->hb));
+	return conv;
 }
 
 static lfi_status hbm_write(lfi_interp *in, sh_session *s, const char *name, const char *out)
@@ -156,9 +177,12 @@ lfi_status sh_cmd_hbm(lfi_interp *in, int argc, char **argv, void *client)
 	}
 	if (hbm_solve(in, &u, x, Q, &st, &fl))
 		goto done;
-	double wall = wall_now() - t0;
+	int Hc, bad;
+	double conv = hbm_check(in, k, s, &u, x, Q, &Hc, &bad), wall = wall_now() - t0;
+	if (bad)
+		goto done;
 	if (!u.quiet)
-		hbm_report(name, &u, &st, &fl, wall);
+		hbm_report(name, &u, &st, &fl, conv, Hc, wall);
 	if (hbm_keep(in, s, &u, Q, name, wall) || hbm_write(in, s, name, out))
 		goto done;
 	lfi_set_result(in, name);

@@ -7,12 +7,19 @@
 
 const lfi_cmddef sh_hb_commands[] = {
 	{ "hbm", sh_cmd_hbm, NULL, NULL,
-	  "hbm ?name=NAME? ?harmonics=H? ?samples=N? ?tol=TOL? ?max_iter=N? ?record=LIST? ?out=FILE|-? ?reduce=K? ?stability=BOOL? ?sector=BOOL? ?quiet=BOOL?",
+	  "hbm ?name=NAME? ?harmonics=H? ?samples=N? ?tol=TOL? ?max_iter=N? ?record=LIST? ?out=FILE|-? ?reduce=K? ?stability=BOOL? ?sector=BOOL? ?check=BOOL? ?quiet=BOOL?",
 	  "Computes the periodic steady state of the current model under its harmonic excitation by "
 	  "harmonic balance: the Fourier coefficients of harmonics 0 ... H (default 9) of every dof, "
 	  "the friction forces by alternating frequency-time with samples= points per period (default "
 	  "1024, at least 2H+1), solved by Newton's method (tol= on the residual relative to the force, "
-	  "default 1e-8; max_iter=, default 30) from the linear solution without friction. The solution "
+	  "default 1e-8; max_iter=, default 30) from the linear solution without friction; if that fails, "
+	  "by a homotopy in the friction forces, and last from zero slip (its first step is the stuck "
+	  "solution of a heavy normal load, the contacts acting as their micro-slip dampers). check= "
+	  "(default yes) solves again with H-2 harmonics and gives how much the record= peaks change "
+	  "(\"peaks 0.06 % from 7 harmonics\"): a change above 0.5 % is warned, even with quiet=yes, "
+	  "since the series has then not converged (near sticking a contact slips in short bursts; the "
+	  "couple at a 10 N pull: 3.6 %, and 10 % below the time integration); raise harmonics= or "
+	  "check with run steady=. The solution "
 	  "is kept as a run NAME holding one period sampled at 512 points, so table, stat, plot and "
 	  "compare take it, and run init=NAME continues it in time; record= and reduce= work as for run. The Newton iterations, the residual and "
 	  "the largest Floquet multiplier by Hill's method (stability=no leaves it out; it is the "

@@ -183,3 +183,53 @@ int sh_hb_period(const sh_hb_setup *u, const double *Q, sh_run *r, double *amp)
 	}
 	return 0;
 }
+
+/* hbm's check of its convergence in the harmonics: the same balance with
+ * H - SH_HB_CONV_DH harmonics, from x cut to those (the unknowns are
+ * component-major, so the first (2H' + 1) nc are harmonics 0..H'), and the
+ * largest relative change of the record= signals' peaks |x(t)|. Where the
+ * series has converged the change is small (the couple at task-1
+ * conditions: 0.06 % from 7 to 9 harmonics, 0.4 % from the time
+ * integration); a contact that slips in short bursts near sticking makes
+ * it large (the couple at a 10 N pull: 3.5 %, and 10 % from the time
+ * integration). NAN if H is too small for a check or the smaller balance
+ * does not converge. */
+double sh_hb_conv(sh_session *s, sh_hb_setup *u, const double *x, const double *Q, int *Hc)
+{
+	int H = bl_hb_harmonics(u->hb), N = bl_hb_samples(u->hb);
+	*Hc = H - SH_HB_CONV_DH;
+	if (*Hc < 1 || u->nsig == 0)
+		return NAN;
+	bl_err e = { "" };
+	bl_hb *full = u->hb, *hb = bl_hb_sectors(full) > 0 ? bl_hb_sector_new(u->hsys, *Hc, N, &e)
+								       : bl_hb_new(u->hsys, *Hc, N, &e);
+	int64_t m = hb ? bl_hb_size(hb) : 0;
+	double *x2 = malloc(((size_t)m + 1) * sizeof *x2), *Q2 = malloc((size_t)(u->hsys->n * (2 * *Hc + 1) + 1) * sizeof *Q2);
+	double *a = malloc(2 * (size_t)u->nsig * sizeof *a), change = NAN;
+	bl_hb_stats st;
+	if (!hb || !x2 || !Q2 || !a)
+		goto out;
+	u->hb = hb;
+	if (u->eo < 0)
+		hb_phase_rule(s, u);
+	memcpy(x2, x, (size_t)m * sizeof *x2);
+	if (bl_hb_set_freq(hb, bl_hb_freq(full), &e) || bl_hb_solve(hb, x2, &u->newton, &st, &e))
+		goto out;
+	bl_hb_expand(hb, x2, Q2);
+	if (sh_hb_period(u, Q2, NULL, a + u->nsig))
+		goto out;
+	u->hb = full;
+	if (sh_hb_period(u, Q, NULL, a))
+		goto out;
+	change = 0;
+	for (int i = 0; i < u->nsig; i++)
+		if (a[i] > 0)
+			change = fmax(change, fabs(a[i] - a[u->nsig + i]) / a[i]);
+out:
+	u->hb = full;
+	bl_hb_free(hb);
+	free(x2);
+	free(Q2);
+	free(a);
+	return change;
+}
