@@ -13,6 +13,10 @@
  *  - The friction law's parameters (bl_sens_integrate) with a contact of
  *    law (31) to the ground, against central differences of two whole runs
  *    with p (1 +- h).
+ *  - The initial state (s0 = e_k, no force term): on a damped 2-dof chain
+ *    dy(t)/dy0 = exp(A t) by a Taylor series scaled and squared; with the
+ *    law (31) contact, from a sliding start, against central differences of
+ *    runs from y0 +- h e_k (from t = T1/10 on, past the identity at t0).
  *  - Statistics filled (restarts = NEDGE), Ctrl-C before and during a run
  *    (BL_RUN_INTERRUPTED), BS23 and a bad spec refused. */
 #include "tlib.h"
@@ -105,7 +109,7 @@ static void test_stiffness_analytic(void)
 {
 	bl_system *s = pulse_1dof(0, NULL, 0);
 	double pbar = K1;
-	bl_sens_spec sp = { 1, &pbar, stiff_force, NULL };
+	bl_sens_spec sp = { 1, &pbar, stiff_force, NULL, NULL };
 	bl_run_opts o = tight();
 	o.sens = &sp;
 	static col c;
@@ -259,7 +263,7 @@ static void test_interrupt(void)
 static void test_refused(void)
 {
 	bl_system *s = pulse_1dof(0, NULL, 0);
-	bl_sens_spec sp = { 1, NULL, stiff_force, NULL };
+	bl_sens_spec sp = { 1, NULL, stiff_force, NULL, NULL };
 	bl_run_opts o = tight();
 	o.sens = &sp;
 	o.method = BL_METHOD_BS23;
@@ -282,6 +286,182 @@ static void test_refused(void)
 	tsys_free(s);
 }
 
+
+/* ---- sensitivities to the initial state: s0 = e_k, no force term ---- */
+#define N2 4                    /* the 2-dof state */
+
+typedef struct phi_col {
+	int n;
+	double t[NT];
+	double phi[NT][N2 * N2];   /* phi[i][r + N2 k] = d y_r(t_i) / d y0_k */
+	double y[NT][N2];
+} phi_col;
+
+static int take_phi(void *ctx, double t, const double *q, const double *qd, const bl_run_info *info)
+{
+	phi_col *c = ctx;
+	int n = (int)info->n;
+	if (c->n < NT) {
+		c->t[c->n] = t;
+		for (int r = 0; r < n; r++)
+			c->y[c->n][r] = q[r], c->y[c->n][n + r] = qd[r];
+		for (int k = 0; k < info->nsens; k++)
+			for (int r = 0; r < 2 * n; r++)
+				c->phi[c->n][r + 2 * n * k] = info->sens[k][r];
+		c->n++;
+	}
+	return 0;
+}
+
+/* exp(A t) of the m x m A (m <= N2) by scaling and squaring of the Taylor
+ * series: independent of the integrator */
+static void expm(int m, const double *A, double t, double *E)
+{
+	double X[N2 * N2], P[N2 * N2], S[N2 * N2], nrm = 0;
+	for (int i = 0; i < m * m; i++)
+		nrm = fmax(nrm, fabs(A[i] * t));
+	int sq = 0;
+	while (nrm * m > 0.5)
+		nrm /= 2, sq++;
+	for (int i = 0; i < m * m; i++)
+		X[i] = A[i] * t / pow(2, sq), S[i] = P[i] = (i % (m + 1) == 0);
+	for (int k = 1; k <= 30; k++) {
+		double Q[N2 * N2] = { 0 };
+		for (int j = 0; j < m; j++)
+			for (int l = 0; l < m; l++)
+				for (int i = 0; i < m; i++)
+					Q[i + m * j] += P[i + m * l] * X[l + m * j] / k;
+		memcpy(P, Q, sizeof Q);
+		for (int i = 0; i < m * m; i++)
+			S[i] += P[i];
+	}
+	for (; sq > 0; sq--) {
+		double Q[N2 * N2] = { 0 };
+		for (int j = 0; j < m; j++)
+			for (int l = 0; l < m; l++)
+				for (int i = 0; i < m; i++)
+					Q[i + m * j] += S[i + m * l] * S[l + m * j];
+		memcpy(S, Q, sizeof Q);
+	}
+	memcpy(E, S, (size_t)(m * m) * sizeof *E);
+}
+
+static const double *const *unit_columns(int m)
+{
+	static double e[N2][N2];
+	static const double *col[N2];
+	for (int k = 0; k < m; k++) {
+		memset(e[k], 0, sizeof e[k]);
+		e[k][k] = 1;
+		col[k] = e[k];
+	}
+	return col;
+}
+
+/* a damped 2-dof chain under the pulse train (20 restarts): dy(t)/dy0 =
+ * exp(A t), A = [[0, I], [-M^-1 K, -M^-1 B]] */
+static void test_initial_linear(void)
+{
+	static const double M[4] = { 1, 0, 0, 0.5 }, K[4] = { 4e4, -1e4, -1e4, 3e4 }, B[4] = { 2, 0, 0, 1 };
+	bl_force f;
+	memset(&f, 0, sizeof f);
+	f.kind = BL_FORCE_PULSES;
+	f.dof = 0; f.F0 = FAMP; f.period = PER; f.tau = TAU; f.delay = DELAY;
+	f.t_off = INFINITY;
+	bl_system *s = tsys_new(2, M, B, NULL, K, 0, NULL, 1, &f);
+	bl_sens_spec sp = { N2, NULL, NULL, NULL, unit_columns(N2) };
+	bl_run_opts o = tight();
+	o.sens = &sp;
+	static phi_col c;
+	memset(&c, 0, sizeof c);
+	bl_run_result res;
+	bl_err e = { "" };
+	int rc = bl_integrate(s, &o, take_phi, &c, &res, &e);
+	tlib_check(rc == 0 && res.status == BL_RUN_DONE && c.n == NT && res.stats.restarts == NEDGE,
+		   "sens-y0: linear run with s0 = e_k, no force term, completes across 20 edges",
+		   "rc %d status %d outputs %d restarts %ld: %s", rc, res.status, c.n, res.stats.restarts, e.msg);
+	double A[16] = { 0 }, err = 0, big = 0, at0 = 0;
+	for (int i = 0; i < 2; i++) {
+		A[i + 4 * (2 + i)] = 1;
+		for (int j = 0; j < 2; j++) {
+			A[(2 + i) + 4 * j] = -K[i + 2 * j] / M[i + 2 * i];
+			A[(2 + i) + 4 * (2 + j)] = -B[i + 2 * j] / M[i + 2 * i];
+		}
+	}
+	for (int i = 0; i < c.n; i++) {
+		double E[16];
+		expm(4, A, c.t[i], E);
+		for (int r = 0; r < 16; r++) {
+			/* rows 0-1 (displacements) scaled by wn ~ 200 rad/s to compare with the velocities */
+			double w = (r % 4) < 2 ? 200.0 : 1.0;
+			err = fmax(err, w * fabs(c.phi[i][r] - E[r]));
+			big = fmax(big, w * fabs(E[r]));
+			if (i == 0)
+				at0 = fmax(at0, fabs(c.phi[0][r] - (r % 5 == 0)));
+		}
+	}
+	tlib_check(at0 == 0, "sens-y0: the output at t0 gives s0 = I", "max |s(t0) - I| %.3g", at0);
+	/* bound: 1e-6 of the largest entry (rtol 1e-10 over 10 periods of
+	   the faster mode; a sensitivity reset to 0 or e_k at a restart is off
+	   by O(1)) */
+	tlib_check(err < 1e-6 * big, "sens-y0: dy(t)/dy0 of a linear 2-dof system = exp(A t) (Taylor, squared)",
+		   "max error %.3g of %.3g", err, big);
+	printf("# linear dy/dy0: max error %.2g of %.3g\n", err / big, big);
+	tsys_free(s);
+}
+
+/* y(t_i) of a run of the frictional oscillator from y0 */
+static void run_from(const double *y0, phi_col *c)
+{
+	bl_system *s = fric_1dof(P0);
+	bl_run_opts o = tight();
+	o.q0 = y0;
+	o.qd0 = y0 + 1;
+	memset(c, 0, sizeof *c);
+	bl_err e;
+	bl_integrate(s, &o, take_phi, c, NULL, &e);
+	unfric(s);
+}
+
+/* the oscillator with a law (31) contact to the ground, from a sliding
+ * start: dy(t)/dy0 against central differences of runs from y0 +- h e_k */
+static void test_initial_friction(void)
+{
+	static phi_col c, cp, cm;
+	const double y0[2] = { 2e-5, 0.01 }, sc[2] = { 5e-5, 0.01 };
+	bl_system *s = fric_1dof(P0);
+	bl_sens_spec sp = { 2, NULL, NULL, NULL, unit_columns(2) };
+	bl_run_opts o = tight();
+	o.q0 = y0;
+	o.qd0 = y0 + 1;
+	o.sens = &sp;
+	memset(&c, 0, sizeof c);
+	bl_run_result res;
+	bl_err e = { "" };
+	int rc = bl_integrate(s, &o, take_phi, &c, &res, &e);
+	unfric(s);
+	tlib_check(rc == 0 && res.status == BL_RUN_DONE && c.n == NT, "sens-y0: frictional run with s0 = e_k completes",
+		   "rc %d status %d outputs %d: %s", rc, res.status, c.n, e.msg);
+	for (int k = 0; k < 2; k++) {
+		double yp[2] = { y0[0], y0[1] }, ym[2] = { y0[0], y0[1] }, h = 1e-4 * sc[k], err = 0, big = 0;
+		yp[k] += h;
+		ym[k] -= h;
+		run_from(yp, &cp);
+		run_from(ym, &cm);
+		for (int i = NT / 10; i < NT; i++)
+			for (int r = 0; r < 2; r++) {
+				double fd = (cp.y[i][r] - cm.y[i][r]) / (2 * h), w = sc[k] / sc[r];
+				err = fmax(err, w * fabs(c.phi[i][r + 2 * k] - fd));
+				big = fmax(big, w * fabs(fd));
+			}
+		char nm[128];
+		snprintf(nm, sizeof nm, "sens-y0: dy/d%s0 with friction matches central differences of runs",
+			 k ? "v" : "q");
+		/* bound: 1e-3 (measured 5e-5, the O(h^2) of the differences) */
+		tlib_check(err < 1e-3 * big && big > 0.1, nm, "max error %.3g of %.3g", err, big);
+		printf("# friction dy/d%s0: max error %.2g of %.3g\n", k ? "v" : "q", err / big, big);
+	}
+}
 int main(void)
 {
 	for (int i = 0; i < NT; i++)
@@ -290,5 +470,7 @@ int main(void)
 	test_friction_fd();
 	test_interrupt();
 	test_refused();
+	test_initial_linear();
+	test_initial_friction();
 	return tlib_done();
 }

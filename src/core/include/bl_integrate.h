@@ -90,12 +90,16 @@ typedef int (*bl_output_fn)(void *ctx, double t, const double *q, const double *
 typedef struct bl_ode bl_ode;   /* the first-order form, opaque; bl_ode.h has the inside */
 
 /* Forward sensitivities s_k = dy/dp_k to np parameters p_k of the
- * generalized forces (BL_METHOD_BDF only). With y' = f(t, y; p),
+ * generalized forces or of the initial state (BL_METHOD_BDF only). With
+ * y' = f(t, y; p), y(t0) = y0(p),
  *   s_k' = J(t, y) s_k + [0; M^{-1} g_k],   g_k = dF/dp_k at fixed (t, y),
- *   s_k(t0) = 0 (the initial state does not depend on p),
+ *   s_k(t0) = dy0/dp_k (s0; NULL: 0, the initial state does not depend on p),
+ * so p_k = y0_k, s0 = e_k, force = NULL (g = 0) gives the columns of the
+ * state transition matrix dy(t)/dy0 (after one period: the monodromy);
  * integrated by CVODES' staggered corrector beside the state; continuous
- * across force edges and kinks (their times do not depend on p), so every
- * restart carries s over. The driver knows nothing of what p is: force()
+ * across force edges (their times do not depend on p) and kinks (a kink's
+ * time may, but the law is continuous there, so the jump of s is 0), so
+ * every restart carries s over. The driver knows nothing of what p is: force()
  * gives g_k. */
 typedef struct bl_sens_spec {
 	int np;                 /* number of parameters, 1..BL_SENS_MAX */
@@ -103,9 +107,11 @@ typedef struct bl_sens_spec {
 				   NULL: all 1 */
 	/* g[n] = dF/dp_k at (t, y[2n]) (ode: the run's first-order form, for
 	   bl_ode_contact_forces); 0 on success, > 0 a recoverable failure
-	   (the solver retries with a smaller step), < 0 fails the run */
+	   (the solver retries with a smaller step), < 0 fails the run;
+	   NULL: no force term, g = 0 */
 	int (*force)(void *ctx, const bl_ode *ode, int k, double t, const double *y, double *g);
 	void *ctx;
+	const double *const *s0; /* np initial values s_k(t0), 2n each; NULL: all 0 */
 } bl_sens_spec;
 
 #define BL_SENS_MAX 64          /* largest np of a bl_sens_spec */

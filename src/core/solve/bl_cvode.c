@@ -53,15 +53,16 @@ static int cv_sens_rhs(int ns, sunrealtype t, N_Vector y, N_Vector ydot, int k, 
 	const bl_sens_spec *sp = r->o->sens;
 	double *yv = N_VGetArrayPointer(y);
 	(void)ns, (void)ydot, (void)tmp1, (void)tmp2;
-	int f = sp->force(sp->ctx, r->ode, k, t, yv, r->g);
+	int f = sp->force ? sp->force(sp->ctx, r->ode, k, t, yv, r->g) : 0;
 	if (f)
 		return f;
 	r->nsrhs++;
-	return bl_ode_jac_times_force(r->ode, t, yv, N_VGetArrayPointer(yS), r->g, N_VGetArrayPointer(ySdot))
+	return bl_ode_jac_times_force(r->ode, t, yv, N_VGetArrayPointer(yS), sp->force ? r->g : NULL,
+				      N_VGetArrayPointer(ySdot))
 		       ? 1 : 0;
 }
 
-/* copies s (NULL: zero) into the initial-value vectors r->yS */
+/* copies s (NULL: zero; at the start the spec's s0) into the initial-value vectors r->yS */
 static void cv_sens_load(bli_run *r, const double *const *s)
 {
 	for (int k = 0; k < r->o->sens->np; k++)
@@ -82,7 +83,7 @@ static int cv_sens_create(bli_run *r, bl_err *e)
 	r->g = malloc((size_t)r->n * sizeof(double));
 	if (!r->yS || !r->g)
 		return bl_fail(e, "out of memory (sensitivity vectors)");
-	cv_sens_load(r, NULL);
+	cv_sens_load(r, sp->s0);
 	CV_TRY(CVodeSensInit1(r->mem, sp->np, CV_STAGGERED, cv_sens_rhs, r->yS), "CVodeSensInit1");
 	CV_TRY(CVodeSetSensParams(r->mem, NULL, (sunrealtype *)sp->pbar, NULL), "CVodeSetSensParams");
 	CV_TRY(CVodeSensEEtolerances(r->mem), "CVodeSensEEtolerances");

@@ -248,7 +248,7 @@ static int setup_roots(bli_run *r, bl_err *e)
 }
 
 /* the sensitivity problem, if any (bl_sens_spec) */
-static int check_sens(const bl_run_opts *o, bl_err *e)
+static int check_sens(const bl_run_opts *o, int64_t n, bl_err *e)
 {
 	const bl_sens_spec *sp = o->sens;
 	if (!sp)
@@ -257,8 +257,11 @@ static int check_sens(const bl_run_opts *o, bl_err *e)
 		return bl_fail(e, "sensitivities need method=bdf (CVODES), not %s", bl_method_name(o->method));
 	if (sp->np < 1 || sp->np > BL_SENS_MAX)
 		return bl_fail(e, "sensitivities to %d parameters: need 1 ... %d", sp->np, BL_SENS_MAX);
-	if (!sp->force)
-		return bl_fail(e, "sensitivities without a force derivative (bl_sens_spec.force)");
+	for (int k = 0; sp->s0 && k < sp->np; k++)
+		for (int64_t i = 0; i < 2 * n; i++)
+			if (!isfinite(sp->s0[k][i]))
+				return bl_fail(e, "initial sensitivity s0[%d][%lld] = %g is not finite", k, (long long)i,
+					       sp->s0[k][i]);
 	if (sp->pbar)
 		for (int k = 0; k < sp->np; k++)
 			if (!(isfinite(sp->pbar[k]) && sp->pbar[k] > 0))
@@ -290,7 +293,7 @@ static int check_opts(const bl_run_opts *o, bl_err *e)
 			if (k > 0 && o->tout[k] < o->tout[k - 1])
 				return bl_fail(e, "output times must ascend (%g after %g)", o->tout[k], o->tout[k - 1]);
 		}
-	return check_sens(o, e);
+	return 0;
 }
 
 /* Names state component k (k < n: displacement of dof k, else its
@@ -507,7 +510,7 @@ static int run_pieces(drv *d, const double *y0, bl_err *e)
 	return 0;
 }
 
-/* d->so: np zero vectors of 2n (s(t0) = 0) in one block after their
+/* d->so: np vectors of 2n, s(t0) (the spec's s0, or 0), in one block after their
  * pointers; stays NULL without sensitivities */
 static int sens_alloc(drv *d)
 {
@@ -521,6 +524,8 @@ static int sens_alloc(drv *d)
 	double *x = (double *)(d->so + np);
 	for (size_t k = 0; k < np; k++)
 		d->so[k] = x + k * n2;
+	for (size_t k = 0; sp->s0 && k < np; k++)
+		memcpy(d->so[k], sp->s0[k], n2 * sizeof(double));
 	return 0;
 }
 
@@ -568,7 +573,7 @@ int bl_integrate(const bl_system *s, const bl_run_opts *o, bl_output_fn out, voi
 	res->status = BL_RUN_FAILED;
 	res->bad_dof = -1;
 	double w0 = now_s();
-	if (!o || check_opts(o, e))
+	if (!o || check_opts(o, e) || check_sens(o, s->n, e))
 		return -1;
 	drv d;
 	memset(&d, 0, sizeof d);

@@ -110,7 +110,7 @@ int bl_sens_integrate(bl_system *sys, const bl_run_opts *o, int np, const int *p
 		double p = fabs(sys->laws[0].p[par[k]]);
 		pbar[k] = p > 0 ? p : 1;
 	}
-	bl_sens_spec spec = { np, pbar, law_force, &r };
+	bl_sens_spec spec = { np, pbar, law_force, &r, NULL };
 	bl_run_opts so = *o;
 	so.method = BL_METHOD_BDF;   /* as always: CVODES, whatever the runs use */
 	so.events = 0;               /* restarts at the force edges only */
