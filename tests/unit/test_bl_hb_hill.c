@@ -15,6 +15,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 extern void dgeev_(const char *jobvl, const char *jobvr, const int *n, double *a, const int *lda, double *wr,
 		   double *wi, double *vl, const int *ldvl, double *vr, const int *ldvr, double *work,
@@ -59,6 +60,68 @@ static double max_abs_eig(double *A, int n)
 	for (int i = 0; info == 0 && i < n; i++)
 		mx = fmax(mx, hypot(wr[i], wi[i]));
 	return info == 0 ? mx : NAN;
+}
+
+
+static double wall_now(void)
+{
+	struct timespec ts;
+	clock_gettime(CLOCK_MONOTONIC, &ts);
+	return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+/* multipliers compared above SET_FLOOR of the largest: Hill's choice may
+ * take two copies of a real pair of strongly damped exponents (seen at
+ * N = 2: the monodromies give 0.132 and 4.6e-6, Hill 0.1317 twice) */
+#define SET_FLOOR 0.01
+
+/* largest distance from a multiplier of a of modulus >= floor to the
+ * nearest of b (n each) */
+static double set_distance(const double complex *a, const double complex *b, int n, double floor)
+{
+	double d = 0;
+	for (int i = 0; i < n; i++) {
+		if (cabs(a[i]) < floor)
+			continue;
+		double best = INFINITY;
+		for (int j = 0; j < n; j++)
+			best = fmin(best, cabs(a[i] - b[j]));
+		d = fmax(d, best);
+	}
+	return d;
+}
+
+/* Hill's multipliers (fl) against the CVODES monodromy's at x: the largest
+ * |mu| within rel_max, the sets (both ways, above SET_FLOOR) within
+ * set_tol, the same verdict; returns the monodromy's largest |mu| */
+static double check_mono(bl_hb *hb, const double *x, const bl_hb_floquet_res *fl, const char *what, double rel_max,
+			 double set_tol)
+{
+	bl_hb_floquet_res mo;
+	bl_err e = { "" };
+	char nm[256];
+	double t0 = wall_now();
+	int rc = bl_hb_monodromy(hb, x, 1, &mo, &e);
+	double wall = wall_now() - t0;
+	snprintf(nm, sizeof nm, "%s: CVODES monodromy computed", what);
+	if (!tlib_check(rc == 0 && mo.nmult == fl->nmult, nm, "rc %d, %d multipliers of %d: %s", rc, mo.nmult,
+			fl->nmult, e.msg))
+		return NAN;
+	double fl0 = SET_FLOOR * mo.mult_max, d1 = set_distance(fl->mult, mo.mult, mo.nmult, fl0);
+	double d2 = set_distance(mo.mult, fl->mult, mo.nmult, fl0), dall = set_distance(mo.mult, fl->mult, mo.nmult, 0);
+	snprintf(nm, sizeof nm, "%s: Hill's largest |mu| = the CVODES monodromy's", what);
+	tlib_check(fabs(fl->mult_max - mo.mult_max) < rel_max * mo.mult_max, nm, "Hill %.6f, monodromy %.6f",
+		   fl->mult_max, mo.mult_max);
+	snprintf(nm, sizeof nm, "%s: Hill's multipliers above %g of the largest = the CVODES monodromy's", what,
+		 SET_FLOOR);
+	tlib_check(fmax(d1, d2) < set_tol, nm, "largest distance to the other set %.3g, %.3g", d1, d2);
+	snprintf(nm, sizeof nm, "%s: Hill's verdict = the monodromy's", what);
+	tlib_check(fl->stable == mo.stable, nm, "Hill stable %d (%.6f), monodromy %d (%.6f)", fl->stable,
+		   fl->mult_max, mo.stable, mo.mult_max);
+	printf("# %s: Hill %.6f, monodromy %.6f, set distance %.2g (all %.2g), closure %.2g, %ld steps, %.3f s\n",
+	       what, fl->mult_max, mo.mult_max, fmax(d1, d2), dall, mo.closure, mo.steps, wall);
+	free(mo.mult);
+	return mo.mult_max;
 }
 
 static void check_at(double freq, double Nf)
@@ -119,6 +182,10 @@ static void check_at(double freq, double Nf)
 		   fl.mult_max, mono, e.msg);
 	snprintf(nm, sizeof nm, "hill f = %g Hz: stable", freq);
 	tlib_check(rc == 0 && fl.stable == (mono <= 1), nm, "Hill stable %d, monodromy max %.6f", fl.stable, mono);
+	if (rc == 0) {
+		snprintf(nm, sizeof nm, "hill f = %g Hz, N = %g", freq, Nf);
+		check_mono(hb, x, &fl, nm, 2e-3, 5e-3);
+	}
 	free(fl.mult);
 	bl_hb_free(hb);
 	tsys_free(s);

@@ -133,6 +133,9 @@ typedef struct bl_hb_floquet_res {
 	int stable;             /* mult_max <= 1 + BL_HB_STABLE_TOL */
 	int nmult;              /* 2n */
 	double complex *mult;   /* 2n multipliers (caller frees), or NULL */
+	double closure;         /* monodromy: max|y(T) - y(0)| / max|y(0)| of the run from
+				   the HB state (how periodic it is); Hill: 0 */
+	long steps;             /* monodromy: BDF steps of its runs; Hill: 0 */
 } bl_hb_floquet_res;
 #define BL_HB_STABLE_TOL 1e-6
 /* Hill's method at the solution x (current frequency): the quadratic
@@ -141,6 +144,17 @@ typedef struct bl_hb_floquet_res {
  * eigenvectors (see
  * bl_hb_hill.c), multipliers exp(lambda / f). want_mult: fill r->mult. */
 int bl_hb_floquet(bl_hb *hb, const double *x, int want_mult, bl_hb_floquet_res *r, bl_err *e);
+
+/* ---- stability from the monodromy matrix (bl_hb_mono.c) ---- */
+/* BDF tolerance of the monodromy's runs (relative; the absolute ones the
+ * same fraction of the HB state's largest displacement and velocity). */
+#define BL_HB_MONO_RTOL 1e-9
+/* The multipliers as the eigenvalues of Phi(T), integrated over one period
+ * T from the HB state at x (current frequency, the phase rule's phases) by
+ * CVODES sensitivities to the initial state, s_k(0) = e_k, in batches of
+ * BL_SENS_MAX; r->closure says how far y(T) comes back to y(0). Same
+ * result as bl_hb_floquet (want_mult: fill r->mult). */
+int bl_hb_monodromy(bl_hb *hb, const double *x, int want_mult, bl_hb_floquet_res *r, bl_err *e);
 
 /* ---- continuation in frequency (bl_hb_frc.c) ---- */
 typedef struct bl_hb_point {
