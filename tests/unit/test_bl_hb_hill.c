@@ -10,6 +10,8 @@
 #include "bl_hb.h"
 #include "bl_integrate.h"
 #include "bl_friction.h"
+#include "bl_model.h"
+#include "bl_reduce.h"
 #include <complex.h>
 #include <math.h>
 #include <stdio.h>
@@ -62,7 +64,6 @@ static double max_abs_eig(double *A, int n)
 	return info == 0 ? mx : NAN;
 }
 
-
 static double wall_now(void)
 {
 	struct timespec ts;
@@ -93,7 +94,7 @@ static double set_distance(const double complex *a, const double complex *b, int
 
 /* Hill's multipliers (fl) against the CVODES monodromy's at x: the largest
  * |mu| within rel_max, the sets (both ways, above SET_FLOOR) within
- * set_tol, the same verdict; returns the monodromy's largest |mu| */
+ * set_tol, the same verdict; returns the distance between the sets */
 static double check_mono(bl_hb *hb, const double *x, const bl_hb_floquet_res *fl, const char *what, double rel_max,
 			 double set_tol)
 {
@@ -118,18 +119,24 @@ static double check_mono(bl_hb *hb, const double *x, const bl_hb_floquet_res *fl
 	snprintf(nm, sizeof nm, "%s: Hill's verdict = the monodromy's", what);
 	tlib_check(fl->stable == mo.stable, nm, "Hill stable %d (%.6f), monodromy %d (%.6f)", fl->stable,
 		   fl->mult_max, mo.stable, mo.mult_max);
+	for (int i = 0; getenv("HILL_DEBUG") && i < mo.nmult; i++)
+		printf("# %s: hill %10.6f %+10.6fi   mono %10.6f %+10.6fi\n", what, creal(fl->mult[i]), cimag(fl->mult[i]),
+		       creal(mo.mult[i]), cimag(mo.mult[i]));
 	printf("# %s: Hill %.6f, monodromy %.6f, set distance %.2g (all %.2g), closure %.2g, %ld steps, %.3f s\n",
 	       what, fl->mult_max, mo.mult_max, fmax(d1, d2), dall, mo.closure, mo.steps, wall);
 	free(mo.mult);
-	return mo.mult_max;
+	return fmax(d1, d2);
 }
 
-static void check_at(double freq, double Nf)
+/* law NULL: the tanh law (f 0.5, c_eps 0.05) */
+static void check_at(double freq, double Nf, const bl_law *law, double rel_max, double set_tol)
 {
 	static const double M[4] = { 1, 0, 0, 0.2 }, K[4] = { 50, -10, -10, 10 }, B[4] = { 0.05, 0, 0, 0.01 };
 	bl_law th;
 	bl_err e = { "" };
 	bl_law_tanh(&th, 0.5, 0.05, &e);
+	if (law)
+		th = *law;
 	bl_contact c = { .dof_v = 0, .dof_phi = -1, .dof_e = 1, .arm = 0, .normal = Nf, .law = &th, .side = 'A' };
 	bl_force f = tsys_harmonic(0, 2.0, freq, 0.0);
 	bl_system *s = tsys_new(2, M, B, NULL, K, 1, &c, 1, &f);
@@ -152,7 +159,7 @@ static void check_at(double freq, double Nf)
 		sc = fmax(sc, fabs(y0[i]));
 	}
 	snprintf(nm, sizeof nm, "hill f = %g Hz: the HB state is periodic under the integrator", freq);
-	tlib_check(per < 1e-3 * sc, nm, "y(T) - y(0) = %.3g of %.3g", per, sc);
+	tlib_check(per < (law ? 5e-2 : 1e-3) * sc, nm, "y(T) - y(0) = %.3g of %.3g", per, sc);
 	for (int j = 0; j < 4; j++) {
 		double yp[4], ym[4], a[4], b[4], h = 1e-6 * (sc > 0 ? sc : 1);
 		memcpy(yp, y0, sizeof yp);
@@ -177,24 +184,114 @@ static void check_at(double freq, double Nf)
 	int rc = bl_hb_floquet(hb, x, 1, &fl, &e);
 	for (int i = 0; getenv("HILL_DEBUG") && rc == 0 && i < fl.nmult; i++)
 		printf("# hill %g %g |%g|\n", creal(fl.mult[i]), cimag(fl.mult[i]), cabs(fl.mult[i]));
-	snprintf(nm, sizeof nm, "hill f = %g Hz: max |multiplier| = monodromy's (%.6f)", freq, mono);
-	tlib_check(rc == 0 && fabs(fl.mult_max - mono) < 2e-3 * mono, nm, "Hill %.6f, monodromy %.6f (%s)",
+	snprintf(nm, sizeof nm, "hill f = %g Hz: max |multiplier| = differences' monodromy's (%.6f)", freq, mono);
+	tlib_check(rc == 0 && fabs(fl.mult_max - mono) < rel_max * mono, nm, "Hill %.6f, monodromy %.6f (%s)",
 		   fl.mult_max, mono, e.msg);
 	snprintf(nm, sizeof nm, "hill f = %g Hz: stable", freq);
 	tlib_check(rc == 0 && fl.stable == (mono <= 1), nm, "Hill stable %d, monodromy max %.6f", fl.stable, mono);
 	if (rc == 0) {
-		snprintf(nm, sizeof nm, "hill f = %g Hz, N = %g", freq, Nf);
-		check_mono(hb, x, &fl, nm, 2e-3, 5e-3);
+		snprintf(nm, sizeof nm, "hill f = %g Hz, N = %g%s", freq, Nf, law ? ", law (31) falling" : "");
+		check_mono(hb, x, &fl, nm, rel_max, set_tol);
 	}
 	free(fl.mult);
 	bl_hb_free(hb);
 	tsys_free(s);
 }
 
+
+/* the couple at task-1 conditions (bench_hb.c's: 263.3 rpm, law (31)
+ * d = 2, 15 N, the phase following the frequency) */
+static bl_system *couple(double *rate, bl_err *e)
+{
+	bl_model *m = bl_model_reference(2, 0, 5, e);
+	if (!m)
+		return NULL;
+	m->rpm = 263.3;
+	m->exc.kind = BL_EXC_HARMONIC;
+	m->exc.F0 = 15.0;
+	m->exc.freq = 120.0;
+	m->exc.t_off = INFINITY;
+	for (int k = 0; k < m->nfric; k++)
+		bl_law_paper(&m->fric[k].law, 0.6, 0.3, 2.0, 1e-3, e);
+	bl_system *s = bl_assemble(m, e);
+	if (s)
+		*rate = 2 * M_PI * m->pitch / s->omega0;
+	bl_model_free(m);
+	return s;
+}
+
+/* Hill (timed) against the CVODES monodromy on s at freq with H harmonics
+ * (4096 samples); the distance between the sets, NAN on failure */
+static double couple_at(const bl_system *s, double rate, double freq, int H, double set_tol, const char *what)
+{
+	bl_err e = { "" };
+	char nm[160];
+	double dist = NAN;
+	bl_hb *hb = bl_hb_new(s, H, 4096, &e);
+	if (!tlib_check(hb != NULL, "couple: problem built", "%s", e.msg))
+		return NAN;
+	for (int k = 0; k < s->nforces; k++)
+		bl_hb_phase_rule(hb, k, 0.0, s->forces[k].blade * rate);
+	double *x = calloc((size_t)bl_hb_size(hb), sizeof *x);
+	bl_hb_opts o;
+	bl_hb_opts_default(&o);
+	bl_hb_stats st;
+	snprintf(nm, sizeof nm, "%s at %g Hz, H = %d: HB converges", what, freq, H);
+	int rc = bl_hb_set_freq(hb, freq, &e) == 0 && bl_hb_solve_start(hb, x, &o, &st, &e) == 0;
+	bl_hb_floquet_res fl;
+	double t0 = wall_now();
+	if (tlib_check(rc, nm, "%s", e.msg) && (rc = bl_hb_floquet(hb, x, 1, &fl, &e) == 0)) {
+		printf("# %s at %g Hz, H = %d: Hill %.3f s (n = %lld)\n", what, freq, H, wall_now() - t0,
+		       (long long)s->n);
+		snprintf(nm, sizeof nm, "%s at %g Hz, H = %d", what, freq, H);
+		dist = check_mono(hb, x, &fl, nm, 2e-3, set_tol);
+		free(fl.mult);
+	}
+	free(x);
+	bl_hb_free(hb);
+	return dist;
+}
+
+/* The couple, reduced and full. At 125 Hz the reduced couple's HB state
+ * closes only to 2.6 % at H = 9 (0.6 % at 20, 0.15 % at 40) and the
+ * multipliers below the largest differ by up to 0.12 (0.089, 0.033):
+ * Hill's truncated basis converges more slowly than the monodromy from the
+ * HB state (its largest: 0.95989, 0.95927, 0.95928). Checked: the distance
+ * shrinks with H. */
+static void check_couple(void)
+{
+	bl_err e = { "" };
+	double rate = 0;
+	bl_system *s = couple(&rate, &e);
+	if (!tlib_check(s != NULL, "couple: assembled", "%s", e.msg))
+		return;
+	bl_reduction *red = bl_reduce(s, 2, &e);
+	if (tlib_check(red != NULL, "couple: reduced to 2 modes a blade", "%s", e.msg)) {
+		const bl_system *rs = bl_reduction_system(red);
+		double d9 = couple_at(rs, rate, 125.0, 9, 0.15, "couple reduce=2");
+		double d20 = couple_at(rs, rate, 125.0, 20, 0.15, "couple reduce=2");
+		tlib_check(d20 < 0.85 * d9, "couple reduce=2 at 125 Hz: Hill's multipliers approach the monodromy's as H grows",
+			   "set distance %.3g at H = 9, %.3g at H = 20", d9, d20);
+		couple_at(rs, rate, 131.65, 9, 1e-2, "couple reduce=2");
+		bl_reduction_free(red);
+	}
+	couple_at(s, rate, 131.65, 9, 1e-2, "couple full");
+	bl_system_free(s);
+}
+
 int main(void)
 {
-	check_at(0.8, 0.5);
-	check_at(1.1, 0.5);
-	check_at(1.1, 2.0);
+	check_at(0.8, 0.5, NULL, 2e-3, 5e-3);
+	check_at(1.1, 0.5, NULL, 2e-3, 5e-3);
+	check_at(1.1, 2.0, NULL, 2e-3, 5e-3);
+	/* an unstable point: law (31) with a falling branch, f_s = 0.6 > f_d =
+	   0.3, d = 5 s/m, c_r = 1e-3 m/s: the negative slope feeds energy in
+	   (measured: Hill 1.038, monodromy 1.052, closure 7.6 %: this HB state
+	   is far from periodic, so only 2 % and 0.15) */
+	bl_law neg;
+	bl_err e;
+	bl_law_paper(&neg, 0.6, 0.3, 5.0, 1e-3, &e);
+	check_at(1.1, 2.0, &neg, 2e-2, 0.15);
+	check_couple();
 	return tlib_done();
 }

@@ -99,6 +99,9 @@ static void mono_opts(const bl_hb *hb, const double *y0, bl_run_opts *o)
 	o->t0 = 0;
 	o->t1 = 1.0 / hb->f;
 	o->events = 1;
+	if (getenv("MONO_RTOL")) { double rt = atof(getenv("MONO_RTOL")); o->atol *= rt / o->rtol; o->atol_v *= rt / o->rtol; o->rtol = rt; }
+	if (getenv("MONO_EV")) o->events = atoi(getenv("MONO_EV"));
+	if (getenv("MONO_LOOSE")) o->sens_loose = atoi(getenv("MONO_LOOSE"));
 	o->q0 = y0;
 	o->qd0 = y0 + n;
 }
