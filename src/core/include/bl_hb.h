@@ -148,7 +148,7 @@ int bl_hb_floquet(bl_hb *hb, const double *x, int want_mult, bl_hb_floquet_res *
 /* ---- stability from the monodromy matrix (bl_hb_mono.c) ---- */
 /* BDF tolerance of the monodromy's runs (relative; the absolute ones the
  * same fraction of the HB state's largest displacement and velocity). */
-#define BL_HB_MONO_RTOL 1e-9
+#define BL_HB_MONO_RTOL 1e-8
 /* The multipliers as the eigenvalues of Phi(T), integrated over one period
  * T from the HB state at x (current frequency, the phase rule's phases) by
  * CVODES sensitivities to the initial state, s_k(0) = e_k, in batches of

@@ -9,9 +9,15 @@
  * (bl_sens_spec with s0 = e_k and no force term, bl_integrate.h), in
  * batches of at most BL_SENS_MAX columns, from the HB state y(0) = (q(0),
  * q'(0)) of x, on a copy of the system whose forces have the HB frequency
- * and the phase rule's phases (bl_hb_phase_rule). BDF at tight tolerances
- * (BL_HB_MONO_RTOL), with restarts at the kinks of the laws (events), so
- * each piece is smooth; s is continuous across a kink (the law is).
+ * and the phase rule's phases (bl_hb_phase_rule). BDF at BL_HB_MONO_RTOL,
+ * the sensitivities in the error test (an error-free Phi is the point)
+ * with the scales pbar_k of the state's displacements for the columns of
+ * q(0) and of its velocities for those of q'(0), so Phi dy(0) is as
+ * accurate as y for a dy(0) of the state's size. No restarts at the law's
+ * kinks: s is continuous across them (the law is), and on the couple they
+ * gave the same multipliers to 6 digits, 10 % slower. Loose sensitivities
+ * (bl_run_opts.sens_loose) take 5 times fewer steps but are not sound:
+ * at rtol 1e-6 they gave 1.144 for a multiplier of 0.965 (reduced couple).
  * Multipliers: eig(Phi) by LAPACK dgeev.
  *
  * The HB state is the truncated Fourier solution, not an exact periodic
@@ -21,10 +27,12 @@
  * of the orbit through y(0) over [0, T]; they approach the exact orbit's
  * as the closure goes to 0 (more harmonics).
  *
- * Cost: 2n sensitivities over one period, each carried by the same BDF
- * steps as the state (a KLU solve of the sparse Newton system and one of M
- * per column and iteration), so about (2n + 1) times one period of the
- * state alone; memory O(n^2). Hill's method costs O(((2H+1) n)^3) and
+ * Cost: 2n sensitivities over one period, each carried by the BDF steps
+ * of the state (a KLU solve of the sparse Newton system and one of M per
+ * column and iteration), so about (2n + 1) times one period of the state
+ * alone, and about 3 times as many steps (their error test; measured on
+ * the couple, n = 31, 131.65 Hz: 2868 steps for the state, 7692 with Phi);
+ * memory O(n^2). Hill's method costs O(((2H+1) n)^3) and
  * O(((2H+1) n)^2) (bl_hb_hill.c). */
 #include <math.h>
 #include <stdlib.h>
@@ -98,10 +106,7 @@ static void mono_opts(const bl_hb *hb, const double *y0, bl_run_opts *o)
 	o->atol_v = BL_HB_MONO_RTOL * (vs > 0 ? vs : 1e-3);
 	o->t0 = 0;
 	o->t1 = 1.0 / hb->f;
-	o->events = 1;
-	if (getenv("MONO_RTOL")) { double rt = atof(getenv("MONO_RTOL")); o->atol *= rt / o->rtol; o->atol_v *= rt / o->rtol; o->rtol = rt; }
-	if (getenv("MONO_EV")) o->events = atoi(getenv("MONO_EV"));
-	if (getenv("MONO_LOOSE")) o->sens_loose = atoi(getenv("MONO_LOOSE"));
+	o->events = 0;   /* kink restarts: same multipliers to 6 digits, 10 % slower */
 	o->q0 = y0;
 	o->qd0 = y0 + n;
 }
@@ -111,12 +116,14 @@ static int mono_batch(const bl_system *s2, const bl_run_opts *base, mono_ctx *c,
 		      bl_err *e)
 {
 	const double *cols[BL_SENS_MAX];
+	double pbar[BL_SENS_MAX];
 	memset(E, 0, (size_t)(c->nb * c->n2) * sizeof *E);
 	for (int k = 0; k < c->nb; k++) {
 		E[k * c->n2 + c->k0 + k] = 1;
 		cols[k] = E + k * c->n2;
+		pbar[k] = (c->k0 + k < c->n2 / 2 ? base->atol : base->atol_v) / base->rtol;
 	}
-	bl_sens_spec sp = { c->nb, NULL, NULL, NULL, cols };
+	bl_sens_spec sp = { c->nb, pbar, NULL, NULL, cols };
 	bl_run_opts o = *base;
 	o.sens = &sp;
 	bl_run_result res;
