@@ -156,6 +156,18 @@ int bl_hb_floquet(bl_hb *hb, const double *x, int want_mult, bl_hb_floquet_res *
  * result as bl_hb_floquet (want_mult: fill r->mult). */
 int bl_hb_monodromy(bl_hb *hb, const double *x, int want_mult, bl_hb_floquet_res *r, bl_err *e);
 
+/* ---- the choice of method (bl_hb_stab.c) ---- */
+typedef enum { BL_HB_STAB_AUTO = 0, BL_HB_STAB_HILL, BL_HB_STAB_MONO, BL_HB_STAB_NO } bl_hb_stab_method;
+/* Estimated seconds of one evaluation by m on hb (INFINITY: Hill does not
+ * fit in BL_HB_MAX_BYTES); auto: that of its choice; no: 0. */
+double bl_hb_stability_cost(const bl_hb *hb, bl_hb_stab_method m);
+/* auto's choice: Hill or the monodromy, whichever is estimated faster. */
+bl_hb_stab_method bl_hb_stability_choice(const bl_hb *hb);
+const char *bl_hb_stab_name(bl_hb_stab_method m);
+/* bl_hb_floquet or bl_hb_monodromy by m (auto: bl_hb_stability_choice). */
+int bl_hb_stability(bl_hb *hb, bl_hb_stab_method m, const double *x, int want_mult, bl_hb_floquet_res *r,
+		    bl_err *e);
+
 /* ---- continuation in frequency (bl_hb_frc.c) ---- */
 typedef struct bl_hb_point {
 	double f;               /* Hz */

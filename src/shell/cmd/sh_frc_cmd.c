@@ -2,15 +2,21 @@
  * current model by pseudo-arclength continuation of its harmonic balance
  * (bl_hb_frc), the excitation phase following the frequency as the magnet
  * geometry makes it. Each point gives max |x(t)| over the period of every
- * record= signal and, with stability=yes, Hill's largest Floquet
- * multiplier. The curve is kept as a run (abscissa f in the time column),
- * and written as "# f/Hz <signal>_amp/<unit> ... stable floquet_max". */
+ * record= signal and, unless stability=no, the largest Floquet
+ * multiplier (Hill or the monodromy, bl_hb_stability). The curve is kept
+ * as a run (abscissa f in the time column), and written as
+ * "# f/Hz <signal>_amp/<unit> ... stable floquet_max". */
 #include "sh_hb.h"
 
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+
+/* frc computes the stability at every point by default when one costs at
+ * most this (s, bl_hb_stability_cost): Hill on the reduced couple (reduce=2,
+ * H = 9) takes 0.06 s, on the full couple 0.9 s. */
+#define SH_FRC_STAB_EVERY_S 0.1
 
 const lfi_keyspec sh_keys_frc[] = {
 	{ "from", LFI_KEY_DOUBLE, 1, NULL, "first frequency, Hz" },
@@ -26,8 +32,8 @@ const lfi_keyspec sh_keys_frc[] = {
 	{ "out", LFI_KEY_STRING, 0, NULL, "none (default), - for standard output, or a file" },
 	{ "quiet", LFI_KEY_BOOL, 0, NULL, "no statistics line on standard error" },
 	{ "reduce", LFI_KEY_INT, 0, NULL, "Craig-Bampton reduction: fixed-interface modes kept per blade" },
-	{ "stability", LFI_KEY_BOOL, 0, NULL, "Floquet multipliers by Hill's method at the first point and after each fold (default yes)" },
-	{ "stability_all", LFI_KEY_BOOL, 0, NULL, "Hill's method at every point (default no: slow on full models)" },
+	{ "stability", LFI_KEY_ENUM, 0, SH_HB_STAB_CHOICES, "Floquet multipliers: auto (default: Hill or the monodromy, whichever is estimated faster), hill, monodromy, no; yes = auto" },
+	{ "stability_all", LFI_KEY_BOOL, 0, NULL, "stability at every point (default: yes if estimated at most 0.1 s a point, as on reduced models; else at the first point and after each fold, carried between)" },
 	{ NULL, 0, 0, NULL, NULL }
 };
 
@@ -38,22 +44,23 @@ typedef struct frc_ctx {
 	double *Q, *amp;
 	int oom;
 	int all, sign, stable;   /* stability_all=, det R_x's sign and the stability at the last point */
-	long hills;              /* points where Hill's method ran */
+	long hills;              /* points where the stability was computed */
 	char err[512];
 } frc_ctx;
 
-/* Hill's method at the first point, after each fold (the sign of det R_x
- * changed: a multiplier crossed +1) and, with stability_all=yes, at every
- * point; elsewhere the stability of the point before holds (floquet_max
- * not computed: NaN, written "-"). A Neimark-Sacker or period-doubling
- * change between folds is seen only with stability_all=yes. */
+/* The stability (stability='s method) at the first point, after each fold
+ * (the sign of det R_x changed: a multiplier crossed +1) and, with
+ * stability_all=yes (the default where a point is cheap), at every point;
+ * elsewhere the stability of the point before holds (floquet_max not
+ * computed: NaN, written "-"; frc_stab_note says so). A Neimark-Sacker or
+ * period-doubling change between folds is seen only with stability_all=yes. */
 static int frc_stability(frc_ctx *c, bl_hb *hb, const bl_hb_point *pt, double *row)
 {
 	int sign = bl_hb_jac_sign(hb, pt->x);
 	if (c->all || c->r->nrows == 0 || sign != c->sign || sign == 0) {
 		bl_hb_floquet_res fl;
 		bl_err e = { "" };
-		if (bl_hb_floquet(hb, pt->x, 0, &fl, &e)) {
+		if (bl_hb_stability(hb, (bl_hb_stab_method)c->u->stability, pt->x, 0, &fl, &e)) {
 			snprintf(c->err, sizeof c->err, "at f = %g Hz: %s", pt->f, e.msg);
 			return 1;
 		}
@@ -88,7 +95,7 @@ static int frc_point(void *p, bl_hb *hb, const bl_hb_point *pt)
 	row[w - 3] = -1;
 	row[w - 2] = NAN;
 	row[w - 1] = r->nrows + 1;
-	if (c->u->stability && frc_stability(c, hb, pt, row + w - 3))
+	if (c->u->stability != BL_HB_STAB_NO && frc_stability(c, hb, pt, row + w - 3))
 		return 1;
 	r->nrows++;
 	return lfi_interrupted(c->in);
@@ -155,6 +162,23 @@ static lfi_status frc_opts(lfi_interp *in, lfi_keys *k, const sh_hb_setup *u, bl
 	return LFI_OK;
 }
 
+/* Says on stderr (also with quiet=yes: it qualifies the table) where the
+ * stability column was carried from the point before, not computed. */
+static void frc_stab_note(const frc_ctx *c, double cost)
+{
+	const sh_hb_setup *u = c->u;
+	long n = c->r->nrows;
+	if (u->stability == BL_HB_STAB_NO || c->hills >= n)
+		return;
+	bl_hb_stab_method m = (bl_hb_stab_method)u->stability;
+	if (m == BL_HB_STAB_AUTO)
+		m = bl_hb_stability_choice(u->hb);
+	fprintf(stderr, "frc %s: stability (%s) computed at %ld of %ld points: the first and where det R_x changed "
+		"sign (a fold); carried from the point before at the other %ld (floquet_max '-'), so a Neimark-Sacker "
+		"or period-doubling change there is not seen; stability_all=yes computes every point (about %.2g s "
+		"each)\n", c->r->name, bl_hb_stab_name(m), c->hills, n, n - c->hills, cost);
+}
+
 static lfi_status frc_run(lfi_interp *in, sh_session *s, lfi_keys *k, sh_hb_setup *u, sh_run *r, const char *out)
 {
 	bl_hb_frc_opts o;
@@ -164,7 +188,8 @@ static lfi_status frc_run(lfi_interp *in, sh_session *s, lfi_keys *k, sh_hb_setu
 		return LFI_ERROR;
 	}
 	frc_ctx c = { in, u, r, NULL, NULL, 0, 0, 0, 0, 0, "" };
-	if (lfi_keys_bool(in, k, "stability_all", 0, &c.all))
+	double cost = bl_hb_stability_cost(u->hb, (bl_hb_stab_method)u->stability);
+	if (lfi_keys_bool(in, k, "stability_all", cost <= SH_FRC_STAB_EVERY_S, &c.all))
 		return LFI_ERROR;
 	c.Q = malloc((size_t)(u->hsys->n * (2 * bl_hb_harmonics(u->hb) + 1)) * sizeof *c.Q);
 	c.amp = malloc((size_t)(u->nsig + 1) * sizeof *c.amp);
@@ -175,9 +200,10 @@ static lfi_status frc_run(lfi_interp *in, sh_session *s, lfi_keys *k, sh_hb_setu
 	free(c.amp);
 	if (!u->quiet)
 		fprintf(stderr, "frc %s: %ld points, %g ... %g Hz, %ld corrector iterations (%.2f per point), %d turning "
-			"points, %d pass%s, Hill at %ld points\n", r->name, r->nrows, o.from,
+			"points, %d pass%s, stability at %ld points\n", r->name, r->nrows, o.from,
 			r->nrows ? r->data[(r->nrows - 1) * (r->nsig + 1)] : o.from, res.iters,
 			r->nrows ? (double)res.iters / r->nrows : 0.0, res.turning, res.passes, res.passes > 1 ? "es" : "", c.hills);
+	frc_stab_note(&c, cost);
 	if (rc == 0 && res.gap)
 		fprintf(stderr, "frc %s: warning: continued from both ends, no curve between %g and %g Hz (%s)\n", r->name,
 			res.gap_from, res.gap_to, e.msg);

@@ -14,6 +14,9 @@
 #define SH_HB_SAMPLES 1024
 /* samples of one period kept in the run of hbm, and used for amplitudes */
 #define SH_HB_ROWS 512
+/* stability= words, in the order of bl_hb_stab_method; "yes" (the old
+ * boolean) means auto */
+#define SH_HB_STAB_CHOICES "auto|hill|monodromy|no|yes"
 
 extern const lfi_cmddef sh_hb_commands[];
 extern const lfi_keyspec sh_keys_hbm[];
@@ -32,7 +35,8 @@ typedef struct sh_hb_setup {
 	int nsig;
 	sh_signal *sig;         /* record= (or the defaults), owned */
 	bl_hb_opts newton;      /* tol=, max_iter=, the interrupt flag */
-	int quiet, stability;
+	int quiet;
+	int stability;          /* stability=: a bl_hb_stab_method (BL_HB_STAB_NO: none) */
 } sh_hb_setup;
 
 /* Assembles, parses harmonics= samples= tol= max_iter= record= reduce=

@@ -1,8 +1,8 @@
 /* sh_hb_cmd.c: the hbm command: the periodic steady state at the current
  * excitation by harmonic balance (bl_hb.h), started from the linear
  * solution, kept as a run of one period sampled (so table, stat, plot and
- * compare take it), with Newton's statistics and Hill's stability on
- * standard error. */
+ * compare take it), with Newton's statistics and the stability (Hill or
+ * the monodromy, stability=) on standard error. */
 #include "sh_hb.h"
 
 #include <math.h>
@@ -21,7 +21,7 @@ const lfi_keyspec sh_keys_hbm[] = {
 	{ "out", LFI_KEY_STRING, 0, NULL, "none (default), - for standard output, or a file: one period" },
 	{ "quiet", LFI_KEY_BOOL, 0, NULL, "no statistics line on standard error" },
 	{ "reduce", LFI_KEY_INT, 0, NULL, "Craig-Bampton reduction: fixed-interface modes kept per blade" },
-	{ "stability", LFI_KEY_BOOL, 0, NULL, "Floquet multipliers by Hill's method (default yes)" },
+	{ "stability", LFI_KEY_ENUM, 0, SH_HB_STAB_CHOICES, "Floquet multipliers: auto (default: Hill's method or the monodromy, whichever is estimated faster), hill, monodromy (CVODES sensitivities over one period), no; yes = auto" },
 	{ NULL, 0, 0, NULL, NULL }
 };
 
@@ -44,7 +44,7 @@ static lfi_status hbm_solve(lfi_interp *in, sh_hb_setup *u, double *x, double *Q
 	bl_hb_expand(u->hb, x, Q);
 	fl->mult_max = NAN;
 	fl->stable = -1;
-	if (u->stability && bl_hb_floquet(u->hb, x, 0, fl, &e)) {
+	if (u->stability != BL_HB_STAB_NO && bl_hb_stability(u->hb, (bl_hb_stab_method)u->stability, x, 0, fl, &e)) {
 		lfi_error(in, "hbm: stability: %s", e.msg);
 		return LFI_ERROR;
 	}
@@ -108,8 +108,16 @@ static void hbm_report(const char *name, const sh_hb_setup *u, const bl_hb_stats
 	fprintf(stderr, "hbm %s: f = %g Hz, %d harmonics, %d samples, %lld unknowns (%d contact dofs), %d newton "
 		"iterations, residual %.3g", name, bl_hb_freq(u->hb), bl_hb_harmonics(u->hb), bl_hb_samples(u->hb),
 		(long long)bl_hb_size(u->hb), bl_hb_ncdof(u->hb), st->iters, st->resid);
+	bl_hb_stab_method m = (bl_hb_stab_method)u->stability;
+	if (m == BL_HB_STAB_AUTO)
+		m = bl_hb_stability_choice(u->hb);
 	if (fl->stable >= 0)
-		fprintf(stderr, ", floquet max %.6g (%s)", fl->mult_max, fl->stable ? "stable" : "unstable");
+		fprintf(stderr, ", floquet max %.6g (%s, %s", fl->mult_max, fl->stable ? "stable" : "unstable",
+			m == BL_HB_STAB_HILL ? "Hill" : "monodromy");
+	if (fl->stable >= 0 && m == BL_HB_STAB_MONO)
+		fprintf(stderr, ", the HB state comes back within %.2g", fl->closure);
+	if (fl->stable >= 0)
+		fprintf(stderr, ")");
 	fprintf(stderr, ", %.3g s wall\n", wall);
 }
 

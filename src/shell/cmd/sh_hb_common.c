@@ -48,8 +48,10 @@ static lfi_status hb_numbers(lfi_interp *in, lfi_keys *k, sh_hb_setup *u, long l
 	    lfi_keys_int(in, k, "samples", SH_HB_SAMPLES, N) ||
 	    lfi_keys_double(in, k, "tol", u->newton.tol, &u->newton.tol) ||
 	    lfi_keys_int(in, k, "max_iter", u->newton.max_iter, &it) || lfi_keys_bool(in, k, "quiet", 0, &u->quiet) ||
-	    lfi_keys_bool(in, k, "stability", 1, &u->stability))
+	    lfi_keys_enum(in, k, "stability", BL_HB_STAB_AUTO, &u->stability))
 		return LFI_ERROR;
+	if (u->stability > BL_HB_STAB_NO)   /* yes */
+		u->stability = BL_HB_STAB_AUTO;
 	if (*H < 1 || *H > BL_HB_MAX_H) {
 		lfi_keys_error(in, k, "harmonics", "got %lld; must be 1 ... %d", *H, BL_HB_MAX_H);
 		return LFI_ERROR;
