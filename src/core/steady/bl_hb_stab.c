@@ -13,8 +13,9 @@
  * (n = 31), 0.06 s for N = 418 (n = 11, reduce=2); the monodromy 7692
  * steps, 4.8 s (n = 31), 4077 steps, 0.49 s (n = 11); on 4 blades (n = 63,
  * the machine loaded) Hill 48.7 s, the monodromy 66 s (16582 steps). By
- * this model the monodromy is the faster above n = 140 or so at H = 9, and
- * the only one where Hill does not fit in memory. The constants set only
+ * this model Hill is the faster wherever it fits in memory (its N^3 has a
+ * smaller constant than the monodromy's n^3, the steps growing with n):
+ * auto takes the monodromy where Hill does not fit (n > 290 at H = 9). The constants set only
  * which method is chosen, never a result: both are sound. */
 #include <math.h>
 #include "steady/bl_hb_priv.h"
