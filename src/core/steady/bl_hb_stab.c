@@ -15,8 +15,9 @@
  * the machine loaded) Hill 48.7 s, the monodromy 66 s (16582 steps). By
  * this model Hill is the faster wherever it fits in memory (its N^3 has a
  * smaller constant than the monodromy's n^3, the steps growing with n):
- * auto takes the monodromy where Hill does not fit (n > 290 at H = 9). The constants set only
- * which method is chosen, never a result: both are sound. */
+ * auto takes the monodromy where Hill does not fit (n > 290 at H = 9).
+ * The constants set only which method is chosen, never a result: both
+ * are sound. */
 #include <math.h>
 #include "steady/bl_hb_priv.h"
 
