@@ -112,12 +112,10 @@ static void hbm_report(const char *name, const sh_hb_setup *u, const bl_hb_stats
 	if (m == BL_HB_STAB_AUTO)
 		m = bl_hb_stability_choice(u->hb);
 	if (fl->stable >= 0)
-		fprintf(stderr, ", floquet max %.6g (%s, %s", fl->mult_max, fl->stable ? "stable" : "unstable",
-			m == BL_HB_STAB_HILL ? "Hill" : "monodromy");
+		fprintf(stderr, ", floquet max %.6g (%s) by %s", fl->mult_max, fl->stable ? "stable" : "unstable",
+			m == BL_HB_STAB_HILL ? "Hill's method" : "the monodromy");
 	if (fl->stable >= 0 && m == BL_HB_STAB_MONO)
-		fprintf(stderr, ", the HB state comes back within %.2g", fl->closure);
-	if (fl->stable >= 0)
-		fprintf(stderr, ")");
+		fprintf(stderr, " (|y(T) - y(0)| %.2g of |y(0)|)", fl->closure);
 	fprintf(stderr, ", %.3g s wall\n", wall);
 }
 
