@@ -1,10 +1,17 @@
 /* test_bl_hb_hill.c: Hill's Floquet multipliers of a harmonic-balance
- * solution (bl_hb_floquet) against the monodromy matrix of one period of
- * time integration (bl_integrate, BDF at tight tolerances): its columns by
- * central differences of 2n one-period runs from the HB state perturbed,
- * its eigenvalues by LAPACK. Also the HB state itself is periodic under
- * the integrator. A 2-dof oscillator with a smooth (tanh) friction contact
- * between its masses, below and near its first resonance. */
+ * solution (bl_hb_floquet) against two monodromy matrices of one period of
+ * time integration from the HB state: the CVODES one (bl_hb_monodromy,
+ * sensitivities to the initial state), and one by central differences of
+ * 2n one-period runs from the HB state perturbed (bl_integrate, BDF at
+ * tight tolerances), their eigenvalues by LAPACK. Compared: the largest
+ * |multiplier|, the sets (above 1 % of the largest) and the verdict.
+ *  - A 2-dof oscillator with a smooth (tanh) friction contact between its
+ *    masses, below and near its first resonance; also the HB state is
+ *    periodic under the integrator.
+ *  - The same with law (31) on a falling branch (f_s > f_d): an unstable
+ *    point (both monodromies 1.052, Hill 1.038).
+ *  - The couple at task-1 conditions, reduced (reduce=2) at 125 and
+ *    131.65 Hz and full at 131.65 Hz, with the wall times printed. */
 #include "tlib.h"
 #include "tsys.h"
 #include "bl_hb.h"
