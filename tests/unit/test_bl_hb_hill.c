@@ -11,7 +11,8 @@
  *  - The same with law (31) on a falling branch (f_s > f_d): an unstable
  *    point (both monodromies 1.052, Hill 1.038).
  *  - The couple at task-1 conditions, reduced (reduce=2) at 125 and
- *    131.65 Hz and full at 131.65 Hz, with the wall times printed. */
+ *    131.65 Hz and full at 131.65 Hz, with the wall times printed.
+ *  - A set interrupt flag stops the monodromy. */
 #include "tlib.h"
 #include "tsys.h"
 #include "bl_hb.h"
@@ -286,6 +287,34 @@ static void check_couple(void)
 	bl_system_free(s);
 }
 
+
+/* a flag set (Ctrl-C) stops the monodromy's runs: an error, no result */
+static void check_interrupt(void)
+{
+	static const double M[4] = { 1, 0, 0, 0.2 }, K[4] = { 50, -10, -10, 10 }, B[4] = { 0.05, 0, 0, 0.01 };
+	static volatile int flag = 1;
+	bl_law th;
+	bl_err e = { "" };
+	bl_law_tanh(&th, 0.5, 0.05, &e);
+	bl_contact c = { .dof_v = 0, .dof_phi = -1, .dof_e = 1, .arm = 0, .normal = 0.5, .law = &th, .side = 'A' };
+	bl_force f = tsys_harmonic(0, 2.0, 0.8, 0.0);
+	bl_system *s = tsys_new(2, M, B, NULL, K, 1, &c, 1, &f);
+	bl_hb *hb = bl_hb_new(s, 20, 512, &e);
+	double x[2 * 41];
+	bl_hb_opts o;
+	bl_hb_opts_default(&o);
+	bl_hb_stats st;
+	bl_hb_floquet_res r;
+	int rc = hb && bl_hb_solve_start(hb, x, &o, &st, &e) == 0 ? 0 : -2;
+	if (rc == 0) {
+		bl_hb_set_interrupt(hb, &flag);
+		rc = bl_hb_monodromy(hb, x, 1, &r, &e);
+	}
+	tlib_check(rc == -1 && strstr(e.msg, "interrupted") && r.mult == NULL, "monodromy: a set interrupt flag stops it",
+		   "rc %d: %s", rc, e.msg);
+	bl_hb_free(hb);
+	tsys_free(s);
+}
 int main(void)
 {
 	check_at(0.8, 0.5, NULL, 2e-3, 5e-3);
@@ -299,6 +328,7 @@ int main(void)
 	bl_err e;
 	bl_law_paper(&neg, 0.6, 0.3, 5.0, 1e-3, &e);
 	check_at(1.1, 2.0, &neg, 2e-2, 0.15);
+	check_interrupt();
 	check_couple();
 	return tlib_done();
 }

@@ -155,6 +155,9 @@ int bl_hb_floquet(bl_hb *hb, const double *x, int want_mult, bl_hb_floquet_res *
  * BL_SENS_MAX; r->closure says how far y(T) comes back to y(0). Same
  * result as bl_hb_floquet (want_mult: fill r->mult). */
 int bl_hb_monodromy(bl_hb *hb, const double *x, int want_mult, bl_hb_floquet_res *r, bl_err *e);
+/* A flag (Ctrl-C) the monodromy's runs poll after every step; nonzero
+ * stops them and bl_hb_monodromy fails with "interrupted". NULL: none. */
+void bl_hb_set_interrupt(bl_hb *hb, volatile int *flag);
 
 /* ---- the choice of method (bl_hb_stab.c) ---- */
 typedef enum { BL_HB_STAB_AUTO = 0, BL_HB_STAB_HILL, BL_HB_STAB_MONO, BL_HB_STAB_NO } bl_hb_stab_method;

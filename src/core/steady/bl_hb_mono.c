@@ -109,6 +109,7 @@ static void mono_opts(const bl_hb *hb, const double *y0, bl_run_opts *o)
 	o->events = 0;   /* kink restarts: same multipliers to 6 digits, 10 % slower */
 	o->q0 = y0;
 	o->qd0 = y0 + n;
+	o->interrupt = hb->interrupt;
 }
 
 /* the columns k0 .. k0 + nb - 1 of Phi (and y(T)) by one run */
@@ -131,6 +132,8 @@ static int mono_batch(const bl_system *s2, const bl_run_opts *base, mono_ctx *c,
 	if (bl_integrate(s2, &o, mono_take, c, &res, e))
 		return -1;
 	*steps += res.stats.steps;
+	if (res.status == BL_RUN_INTERRUPTED)
+		return bl_fail(e, "monodromy: interrupted at t = %.6g s of the period %.6g s", res.t_end, c->T);
 	if (res.status != BL_RUN_DONE || !c->got)
 		return bl_fail(e, "the monodromy's run stopped at t = %.6g s of the period %.6g s", res.t_end, c->T);
 	return 0;
@@ -207,6 +210,8 @@ static int mono_run(bl_hb *hb, const double *y0, double *Phi, double *E, int wan
 	free(yT);
 	return rc;
 }
+
+void bl_hb_set_interrupt(bl_hb *hb, volatile int *flag) { hb->interrupt = flag; }
 
 int bl_hb_monodromy(bl_hb *hb, const double *x, int want_mult, bl_hb_floquet_res *r, bl_err *e)
 {

@@ -42,6 +42,7 @@ struct bl_hb {
 	double *Feq;            /* ncomp nc */
 	double fnorm;
 	double lam;             /* friction scale of the homotopy start (1: the problem) */
+	volatile int *interrupt;/* bl_hb_set_interrupt: polled by the monodromy's runs */
 };
 
 /* x[comp * nc + i]: comp 0 the mean, 2h-1 cos, 2h sin. */

@@ -13,9 +13,9 @@
  * (n = 31), 0.06 s for N = 418 (n = 11, reduce=2); the monodromy 7692
  * steps, 4.8 s (n = 31), 4077 steps, 0.49 s (n = 11); on 4 blades (n = 63,
  * the machine loaded: 5 jobs on 2 cores) Hill 19.1 s (48.7 s at load 8),
- * the monodromy 51 s (66 s; 16582 steps). By
- * this model Hill is the faster wherever it fits in memory (its N^3 has a
- * smaller constant than the monodromy's n^3, the steps growing with n):
+ * the monodromy 51 s (66 s; 16582 steps). By this model Hill is the faster
+ * wherever it fits in memory (its N^3 has a smaller constant than the
+ * monodromy's n^3, the steps growing with n):
  * auto takes the monodromy where Hill does not fit (n > 290 at H = 9).
  * The constants set only which method is chosen, never a result: both
  * are sound. */

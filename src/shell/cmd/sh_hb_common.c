@@ -88,6 +88,7 @@ lfi_status sh_hb_prepare(lfi_interp *in, sh_session *s, lfi_keys *k, sh_hb_setup
 		return LFI_ERROR;
 	}
 	hb_phase_rule(s, u);
+	bl_hb_set_interrupt(u->hb, u->newton.interrupt);
 	if (bl_hb_set_freq(u->hb, bl_hb_freq(u->hb), &e)) {
 		lfi_error(in, "%s", e.msg);
 		return LFI_ERROR;
