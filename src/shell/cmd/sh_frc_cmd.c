@@ -14,9 +14,11 @@
 #include <string.h>
 
 /* frc computes the stability at every point by default when one costs at
- * most this (s, bl_hb_stability_cost): Hill on the reduced couple (reduce=2,
- * H = 9) takes 0.06 s, on the full couple 0.9 s. */
-#define SH_FRC_STAB_EVERY_S 0.1
+ * most this (s, bl_hb_stability_cost). A point of the curve costs about 3
+ * ms on the reduced couple (reduce=2, H = 9), Hill there 0.06 s: at every
+ * point (237 of them) frc took 23 s instead of 0.8 s; on the full couple
+ * Hill takes 0.9 s. With H = 5 reduced, 0.008 s. */
+#define SH_FRC_STAB_EVERY_S 0.02
 
 const lfi_keyspec sh_keys_frc[] = {
 	{ "from", LFI_KEY_DOUBLE, 1, NULL, "first frequency, Hz" },
@@ -33,7 +35,7 @@ const lfi_keyspec sh_keys_frc[] = {
 	{ "quiet", LFI_KEY_BOOL, 0, NULL, "no statistics line on standard error" },
 	{ "reduce", LFI_KEY_INT, 0, NULL, "Craig-Bampton reduction: fixed-interface modes kept per blade" },
 	{ "stability", LFI_KEY_ENUM, 0, SH_HB_STAB_CHOICES, "Floquet multipliers: auto (default: Hill or the monodromy, whichever is estimated faster), hill, monodromy, no; yes = auto" },
-	{ "stability_all", LFI_KEY_BOOL, 0, NULL, "stability at every point (default: yes if estimated at most 0.1 s a point, as on reduced models; else at the first point and after each fold, carried between)" },
+	{ "stability_all", LFI_KEY_BOOL, 0, NULL, "stability at every point (default: yes if estimated at most 0.02 s a point, as on small or reduced models with few harmonics; else at the first point and after each fold, carried between)" },
 	{ NULL, 0, 0, NULL, NULL }
 };
 
