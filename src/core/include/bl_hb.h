@@ -173,6 +173,9 @@ typedef struct bl_hb_floquet_res {
 	int stable;             /* mult_max <= 1 + BL_HB_STABLE_TOL */
 	int nmult;              /* 2n */
 	double complex *mult;   /* 2n multipliers (caller frees), or NULL */
+	double closure;         /* monodromy: max|y(T) - y(0)| / max|y(0)| of the run from
+				   the HB state (how periodic it is); Hill: 0 */
+	long steps;             /* monodromy: BDF steps of its runs; Hill: 0 */
 } bl_hb_floquet_res;
 #define BL_HB_STABLE_TOL 1e-6
 /* Hill's method at the solution x (current frequency): the quadratic
@@ -181,6 +184,32 @@ typedef struct bl_hb_floquet_res {
  * eigenvectors (see
  * bl_hb_hill.c), multipliers exp(lambda / f). want_mult: fill r->mult. */
 int bl_hb_floquet(bl_hb *hb, const double *x, int want_mult, bl_hb_floquet_res *r, bl_err *e);
+
+/* ---- stability from the monodromy matrix (bl_hb_mono.c) ---- */
+/* BDF tolerance of the monodromy's runs (relative; the absolute ones the
+ * same fraction of the HB state's largest displacement and velocity). */
+#define BL_HB_MONO_RTOL 1e-8
+/* The multipliers as the eigenvalues of Phi(T), integrated over one period
+ * T from the HB state at x (current frequency, the phase rule's phases) by
+ * CVODES sensitivities to the initial state, s_k(0) = e_k, in batches of
+ * BL_SENS_MAX; r->closure says how far y(T) comes back to y(0). Same
+ * result as bl_hb_floquet (want_mult: fill r->mult). */
+int bl_hb_monodromy(bl_hb *hb, const double *x, int want_mult, bl_hb_floquet_res *r, bl_err *e);
+/* A flag (Ctrl-C) the monodromy's runs poll after every step; nonzero
+ * stops them and bl_hb_monodromy fails with "interrupted". NULL: none. */
+void bl_hb_set_interrupt(bl_hb *hb, volatile int *flag);
+
+/* ---- the choice of method (bl_hb_stab.c) ---- */
+typedef enum { BL_HB_STAB_AUTO = 0, BL_HB_STAB_HILL, BL_HB_STAB_MONO, BL_HB_STAB_NO } bl_hb_stab_method;
+/* Estimated seconds of one evaluation by m on hb (INFINITY: Hill does not
+ * fit in BL_HB_MAX_BYTES); auto: that of its choice; no: 0. */
+double bl_hb_stability_cost(const bl_hb *hb, bl_hb_stab_method m);
+/* auto's choice: Hill or the monodromy, whichever is estimated faster. */
+bl_hb_stab_method bl_hb_stability_choice(const bl_hb *hb);
+const char *bl_hb_stab_name(bl_hb_stab_method m);
+/* bl_hb_floquet or bl_hb_monodromy by m (auto: bl_hb_stability_choice). */
+int bl_hb_stability(bl_hb *hb, bl_hb_stab_method m, const double *x, int want_mult, bl_hb_floquet_res *r,
+		    bl_err *e);
 
 /* ---- continuation in frequency or a parameter (bl_hb_frc.c, on bl_cont.h) ---- */
 typedef struct bl_hb_point {

@@ -2,9 +2,10 @@
  * current model by pseudo-arclength continuation of its harmonic balance
  * (bl_hb_frc), the excitation phase following the frequency as the magnet
  * geometry makes it. Each point gives max |x(t)| over the period of every
- * record= signal and, with stability=yes, Hill's largest Floquet
- * multiplier. The curve is kept as a run (abscissa f in the time column),
- * and written as "# f/Hz <signal>_amp/<unit> ... stable floquet_max". */
+ * record= signal and, unless stability=no, the largest Floquet
+ * multiplier (Hill or the monodromy, bl_hb_stability). The curve is kept
+ * as a run (abscissa f in the time column), and written as
+ * "# f/Hz <signal>_amp/<unit> ... stable floquet_max". */
 #include "sh_hb.h"
 #include "sh_frc_param.h"
 
@@ -12,6 +13,13 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+
+/* frc computes the stability at every point by default when one costs at
+ * most this (s, bl_hb_stability_cost). A point of the curve costs about 3
+ * ms on the reduced couple (reduce=2, H = 9), Hill there 0.06 s: at every
+ * point (237 of them) frc took 23 s instead of 0.8 s; on the full couple
+ * Hill takes 0.9 s. With H = 5 reduced, 0.008 s. */
+#define SH_FRC_STAB_EVERY_S 0.02
 
 const lfi_keyspec sh_keys_frc[] = {
 	{ "from", LFI_KEY_DOUBLE, 1, NULL, "first value of the parameter (the frequency, Hz, unless param=)" },
@@ -28,8 +36,8 @@ const lfi_keyspec sh_keys_frc[] = {
 	{ "out", LFI_KEY_STRING, 0, NULL, "none (default), - for standard output, or a file" },
 	{ "quiet", LFI_KEY_BOOL, 0, NULL, "no statistics line on standard error" },
 	{ "reduce", LFI_KEY_INT, 0, NULL, "Craig-Bampton reduction: fixed-interface modes kept per blade" },
-	{ "stability", LFI_KEY_BOOL, 0, NULL, "Floquet multipliers by Hill's method at the first point and after each fold (default yes)" },
-	{ "stability_all", LFI_KEY_BOOL, 0, NULL, "Hill's method at every point (default no: slow on full models)" },
+	{ "stability", LFI_KEY_ENUM, 0, SH_HB_STAB_CHOICES, "Floquet multipliers: auto (default: Hill or the monodromy, whichever is estimated faster), hill, monodromy, no; yes = auto" },
+	{ "stability_all", LFI_KEY_BOOL, 0, NULL, "stability at every point (default: yes if estimated at most 0.02 s a point, as on small or reduced models with few harmonics; else at the first point and after each fold, carried between)" },
 	{ "sector", LFI_KEY_BOOL, 0, NULL, "a tuned ring at an integer engine order on one sector (default: if it is one)" },
 	{ NULL, 0, 0, NULL, NULL }
 };
@@ -41,23 +49,25 @@ typedef struct frc_ctx {
 	double *Q, *amp;
 	int oom;
 	int all, sign, stable;   /* stability_all=, det R_x's sign and the stability at the last point */
-	long hills;              /* points where Hill's method ran */
+	long hills;              /* points where the stability was computed */
 	const sh_frc_param *par; /* param=: the first column's name and unit */
+	double cost;             /* estimated seconds of one stability evaluation */
 	char err[512];
 } frc_ctx;
 
-/* Hill's method at the first point, after each fold (the sign of det R_x
- * changed: a multiplier crossed +1) and, with stability_all=yes, at every
- * point; elsewhere the stability of the point before holds (floquet_max
- * not computed: NaN, written "-"). A Neimark-Sacker or period-doubling
- * change between folds is seen only with stability_all=yes. */
+/* The stability (stability='s method) at the first point, after each fold
+ * (the sign of det R_x changed: a multiplier crossed +1) and, with
+ * stability_all=yes (the default where a point is cheap), at every point;
+ * elsewhere the stability of the point before holds (floquet_max not
+ * computed: NaN, written "-"; frc_stab_note says so). A Neimark-Sacker or
+ * period-doubling change between folds is seen only with stability_all=yes. */
 static int frc_stability(frc_ctx *c, bl_hb *hb, const bl_hb_point *pt, double *row)
 {
 	int sign = bl_hb_jac_sign(hb, pt->x);
 	if (c->all || c->r->nrows == 0 || sign != c->sign || sign == 0) {
 		bl_hb_floquet_res fl;
 		bl_err e = { "" };
-		if (bl_hb_floquet(hb, pt->x, 0, &fl, &e)) {
+		if (bl_hb_stability(hb, (bl_hb_stab_method)c->u->stability, pt->x, 0, &fl, &e)) {
 			snprintf(c->err, sizeof c->err, "at %s = %g %s: %s", c->par->name, pt->p, c->par->unit, e.msg);
 			return 1;
 		}
@@ -92,7 +102,7 @@ static int frc_point(void *p, bl_hb *hb, const bl_hb_point *pt)
 	row[w - 3] = -1;
 	row[w - 2] = NAN;
 	row[w - 1] = r->nrows + 1;
-	if (c->u->stability && frc_stability(c, hb, pt, row + w - 3))
+	if (c->u->stability != BL_HB_STAB_NO && frc_stability(c, hb, pt, row + w - 3))
 		return 1;
 	r->nrows++;
 	return lfi_interrupted(c->in);
@@ -165,17 +175,36 @@ static lfi_status frc_opts(lfi_interp *in, lfi_keys *k, const sh_hb_setup *u, bl
 	return LFI_OK;
 }
 
-/* the statistics line and the warning of a gap, on stderr */
+/* Says on stderr (also with quiet=yes: it qualifies the table) where the
+ * stability column was carried from the point before, not computed. */
+static void frc_stab_note(const frc_ctx *c)
+{
+	const sh_hb_setup *u = c->u;
+	long n = c->r->nrows;
+	if (u->stability == BL_HB_STAB_NO || c->hills >= n)
+		return;
+	bl_hb_stab_method m = (bl_hb_stab_method)u->stability;
+	if (m == BL_HB_STAB_AUTO)
+		m = bl_hb_stability_choice(u->hb);
+	fprintf(stderr, "frc %s: stability (%s) computed at %ld of %ld points: the first and where det R_x changed "
+		"sign (a fold); carried from the point before at the other %ld (floquet_max '-'), so a Neimark-Sacker "
+		"or period-doubling change there is not seen, nor a jump of a multiplier across 1 at a corner of the "
+		"friction law; stability_all=yes computes every point (about %.2g s each)\n", c->r->name,
+		bl_hb_stab_name(m), c->hills, n, n - c->hills, c->cost);
+}
+
+/* the statistics line, the stability note and the warning of a gap, on stderr */
 static void frc_report(const sh_hb_setup *u, const sh_run *r, const bl_hb_frc_opts *o, const bl_hb_frc_res *res,
 		       const frc_ctx *c, const bl_err *e, int rc)
 {
 	const char *un = c->par->unit;
 	if (!u->quiet)
 		fprintf(stderr, "frc %s: %ld points, %g ... %g %s, %ld corrector iterations (%.2f per point), %d turning "
-			"points, %d pass%s, Hill at %ld points\n", r->name, r->nrows, o->from,
+			"points, %d pass%s, stability at %ld points\n", r->name, r->nrows, o->from,
 			r->nrows ? r->data[(r->nrows - 1) * (r->nsig + 1)] : o->from, un, res->iters,
 			r->nrows ? (double)res->iters / r->nrows : 0.0, res->turning, res->passes,
 			res->passes > 1 ? "es" : "", c->hills);
+	frc_stab_note(c);
 	if (rc == 0 && res->gap)
 		fprintf(stderr, "frc %s: warning: continued from both ends, no curve between %g and %g %s (%s)\n", r->name,
 			res->gap_from, res->gap_to, un, e->msg);
@@ -220,10 +249,12 @@ static lfi_status frc_run(lfi_interp *in, sh_session *s, lfi_keys *k, sh_hb_setu
 		lfi_error(in, "out of memory");
 		return LFI_ERROR;
 	}
-	frc_ctx c = { in, u, r, NULL, NULL, 0, 0, 0, 0, 0, &par, "" };
+	frc_ctx c = { in, u, r, NULL, NULL, 0, 0, 0, 0, 0, &par, 0, "" };
 	bl_hb_frc_res res;
 	bl_err e = { "" };
-	int rc = lfi_keys_bool(in, k, "stability_all", 0, &c.all) ? -2 : frc_solve(&c, &o, &res, &e);
+	c.cost = bl_hb_stability_cost(u->hb, (bl_hb_stab_method)u->stability);
+	int rc = lfi_keys_bool(in, k, "stability_all", c.cost <= SH_FRC_STAB_EVERY_S, &c.all) ? -2
+										       : frc_solve(&c, &o, &res, &e);
 	sh_frc_param_free(&par);
 	if (rc == -2)
 		return LFI_ERROR;

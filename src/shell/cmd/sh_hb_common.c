@@ -52,8 +52,10 @@ static lfi_status hb_numbers(lfi_interp *in, lfi_keys *k, sh_hb_setup *u, long l
 	    lfi_keys_int(in, k, "samples", SH_HB_SAMPLES, N) ||
 	    lfi_keys_double(in, k, "tol", u->newton.tol, &u->newton.tol) ||
 	    lfi_keys_int(in, k, "max_iter", u->newton.max_iter, &it) || lfi_keys_bool(in, k, "quiet", 0, &u->quiet) ||
-	    lfi_keys_bool(in, k, "stability", 1, &u->stability))
+	    lfi_keys_enum(in, k, "stability", BL_HB_STAB_AUTO, &u->stability))
 		return LFI_ERROR;
+	if (u->stability > BL_HB_STAB_NO)   /* yes */
+		u->stability = BL_HB_STAB_AUTO;
 	if (*H < 1 || *H > BL_HB_MAX_H) {
 		lfi_keys_error(in, k, "harmonics", "got %lld; must be 1 ... %d", *H, BL_HB_MAX_H);
 		return LFI_ERROR;
@@ -112,6 +114,7 @@ lfi_status sh_hb_prepare(lfi_interp *in, sh_session *s, lfi_keys *k, sh_hb_setup
 	bl_err e = { "" };
 	if (u->eo < 0)   /* a ring at an integer engine order keeps its sigma */
 		hb_phase_rule(s, u);
+	bl_hb_set_interrupt(u->hb, u->newton.interrupt);
 	if (bl_hb_set_freq(u->hb, bl_hb_freq(u->hb), &e)) {
 		lfi_error(in, "%s", e.msg);
 		return LFI_ERROR;
