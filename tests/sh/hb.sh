@@ -88,7 +88,7 @@ grep -q 'pulse train' "$tmp/err" && pass hb-pulses-refused || fail hb-pulses-ref
 grep -q 'no excitation' "$tmp/err" && pass hb-no-excitation-refused || fail hb-no-excitation-refused "$(head -c 200 "$tmp/err")"
 "$bin" -c "$model; excite harmonic amplitude=15 frequency=131.65; hbm record={v2 ekin}" >/dev/null 2>"$tmp/err"
 grep -q "energies are not recorded" "$tmp/err" && pass hb-energy-refused || fail hb-energy-refused "$(head -c 200 "$tmp/err")"
-"$bin" -c "reference blades=60 ring=yes elements=20; excite harmonic amplitude=15 frequency=131.65; hbm harmonics=200" >/dev/null 2>"$tmp/err"
+"$bin" -c "reference blades=60 ring=yes elements=20; excite harmonic amplitude=15 frequency=131.65; hbm harmonics=200 sector=no" >/dev/null 2>"$tmp/err"
 grep -q 'GB' "$tmp/err" && pass hb-too-large-refused || fail hb-too-large-refused "$(head -c 200 "$tmp/err")"
 # run init=NAME continues an hbm solution in time: a periodic state stays
 # periodic, so a 0.1 s run from it (14 periods at 140 Hz) has hbm's peak,

@@ -11,7 +11,9 @@
 #include <stdio.h>
 #include <string.h>
 
-/* friction elements with a law that acts and N_A = N_B = 0, as "1, 2" */
+/* Friction elements with a law that acts and N_A = N_B = 0, as "1, 2" (at
+ * most SH_WARN_LIST of them, then "and K more"; "all N" when every one). */
+#define SH_WARN_LIST 8
 static int silent_elements(const bl_system *sys, char *buf, size_t n)
 {
 	int count = 0;
@@ -27,10 +29,14 @@ static int silent_elements(const bl_system *sys, char *buf, size_t n)
 			}
 		if (!law || !law->name || strcmp(law->name, "none") == 0 || N > 0)
 			continue;
-		if (used + 16 < n)
+		if (count < SH_WARN_LIST && used + 16 < n)
 			used += (size_t)snprintf(buf + used, n - used, "%s%d", count ? ", " : "", k + 1);
 		count++;
 	}
+	if (count > 1 && count == sys->nelements)
+		snprintf(buf, n, "(all %d)", count);
+	else if (count > SH_WARN_LIST && used + 32 < n)
+		snprintf(buf + used, n - used, " and %d more", count - SH_WARN_LIST);
 	return count;
 }
 
