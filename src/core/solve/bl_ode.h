@@ -20,6 +20,8 @@ typedef struct bli_contact {
 } bli_contact;
 
 #define BLI_CJ 16               /* entries of a contact's Jacobian block (4 x 4) */
+/* systems up to this many dofs get the dense right-hand side (bl_dense.c) */
+#define BLI_DENSE_MAX 96
 
 struct bl_ode {
 	const bl_system *s;
@@ -44,6 +46,14 @@ struct bl_ode {
 	/* the force piece: on/off state taken at t_ref when use_ref */
 	int use_ref;
 	double t_ref;
+	/* small systems (bl_dense.c): u' = D [q; u; r_L], D NULL above
+	   BLI_DENSE_MAX */
+	double *D;              /* n x (2n + nld), column-major */
+	double *xd;             /* 2n + nld: [q; u; r_L] */
+	double *ad;             /* nr: D [q; u; r_L] */
+	int64_t nr;             /* rows of D, n padded */
+	int64_t *ld;            /* the load dofs L */
+	int nld;
 	/* work */
 	double *r, *wk;
 	/* counters and failure record */
@@ -107,5 +117,10 @@ void bli_newton_free(bl_ode *ode);
  * bli_stored, reported as potential energy) */
 double bli_kinetic(const bl_ode *ode, const double *u);
 double bli_potential(const bl_ode *ode, const double *q);
+/* the dense right-hand side (bl_dense.c): D from the factored M (nothing
+ * above BLI_DENSE_MAX), and a = D [q; u; r_L] from y and the loads r[n] */
+int bli_dense_setup(bl_ode *ode, bl_err *e);
+void bli_dense_free(bl_ode *ode);
+void bli_dense_accel(bl_ode *ode, const double *y, const double *r, double *a);
 
 #endif

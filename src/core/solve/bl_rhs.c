@@ -117,7 +117,8 @@ bl_ode *bl_ode_new(const bl_system *s, bl_err *e)
 		bl_ode_free(ode);
 		return NULL;
 	}
-	if (setup_contacts(ode, e) || factor_mass(ode, e) || bli_newton_pattern(ode, e)) {
+	if (setup_contacts(ode, e) || factor_mass(ode, e) || bli_dense_setup(ode, e) ||
+	    bli_newton_pattern(ode, e)) {
 		bl_ode_free(ode);
 		return NULL;
 	}
@@ -129,6 +130,7 @@ void bl_ode_free(bl_ode *ode)
 	if (!ode)
 		return;
 	bli_newton_free(ode);
+	bli_dense_free(ode);
 	if (ode->Mnum) klu_l_free_numeric(&ode->Mnum, &ode->kc);
 	if (ode->Msym) klu_l_free_symbolic(&ode->Msym, &ode->kc);
 	free(ode->c);
@@ -226,18 +228,41 @@ void bli_force_add(bl_ode *ode, double t, double *r)
 	}
 }
 
+/* Index of the first non-finite entry of x[len], -1 if all are finite:
+ * x_k * 0 is 0 for a finite x_k and NaN for Inf or NaN, so the sums below
+ * are 0 unless some entry is not finite. Four sums, so the common case is
+ * one pass without branches or a long chain of dependent adds. */
+static int64_t first_nonfinite(const double *x, int64_t len)
+{
+	double z0 = 0.0, z1 = 0.0, z2 = 0.0, z3 = 0.0;
+	int64_t k = 0;
+	for (; k + 4 <= len; k += 4) {
+		z0 += x[k] * 0.0;
+		z1 += x[k + 1] * 0.0;
+		z2 += x[k + 2] * 0.0;
+		z3 += x[k + 3] * 0.0;
+	}
+	for (; k < len; k++)
+		z0 += x[k] * 0.0;
+	if (z0 + z1 + z2 + z3 == 0.0)
+		return -1;
+	for (k = 0; k < len; k++)
+		if (!isfinite(x[k]))
+			return k;
+	return -1;
+}
+
 /* Record the first non-finite entry of y; returns 1 if there is one. */
 static int check_finite(bl_ode *ode, double t, const double *y)
 {
-	for (int64_t k = 0; k < 2 * ode->n; k++)
-		if (!isfinite(y[k])) {
-			if (ode->bad_idx < 0) {
-				ode->bad_idx = k;
-				ode->bad_t = t;
-			}
-			return 1;
-		}
-	return 0;
+	int64_t k = first_nonfinite(y, 2 * ode->n);
+	if (k < 0)
+		return 0;
+	if (ode->bad_idx < 0) {
+		ode->bad_idx = k;
+		ode->bad_t = t;
+	}
+	return 1;
 }
 
 void bl_ode_contact_forces(const bl_ode *ode, const double *y, double *r)
@@ -253,11 +278,29 @@ void bl_ode_contact_forces(const bl_ode *ode, const double *y, double *r)
 	}
 }
 
-int bl_ode_rhs(bl_ode *ode, double t, const double *y, double *ydot)
+/* u' = M^{-1} r into a: dense D (bl_dense.c) for a small system, else the
+ * three sparse products and a solve with the factored M; -1 if KLU fails */
+static int accel(bl_ode *ode, const double *y, double *r, double *a)
 {
 	const bl_system *s = ode->s;
 	int64_t n = ode->n;
 	const double *q = y, *u = y + n;
+	if (ode->D) {
+		bli_dense_accel(ode, y, r, a);
+		return 0;
+	}
+	bli_spmv(s->B, -1.0, u, r);
+	bli_spmv(s->G, -1.0, u, r);
+	bli_spmv(s->K, -1.0, q, r);
+	if (klu_l_solve(ode->Msym, ode->Mnum, n, 1, r, &ode->kc) != 1)
+		return -1;
+	memcpy(a, r, (size_t)n * sizeof(double));
+	return 0;
+}
+
+int bl_ode_rhs(bl_ode *ode, double t, const double *y, double *ydot)
+{
+	int64_t n = ode->n;
 	double *r = ode->r;
 	ode->nrhs++;
 	if (check_finite(ode, t, y))
@@ -265,22 +308,18 @@ int bl_ode_rhs(bl_ode *ode, double t, const double *y, double *ydot)
 	memset(r, 0, (size_t)n * sizeof(double));
 	bli_force_add(ode, t, r);
 	bl_ode_contact_forces(ode, y, r);
-	bli_spmv(s->B, -1.0, u, r);
-	bli_spmv(s->G, -1.0, u, r);
-	bli_spmv(s->K, -1.0, q, r);
-	if (klu_l_solve(ode->Msym, ode->Mnum, n, 1, r, &ode->kc) != 1)
+	if (accel(ode, y, r, ydot + n))
 		return -1;
 	/* a non-finite acceleration from a finite state: recoverable, the
 	   solver retries with a smaller step (and fails at its minimum step) */
-	for (int64_t k = 0; k < n; k++)
-		if (!isfinite(r[k])) {
-			if (ode->bad_idx < 0) {
-				ode->bad_idx = n + k;
-				ode->bad_t = t;
-			}
-			return 1;
+	int64_t k = first_nonfinite(ydot + n, n);
+	if (k >= 0) {
+		if (ode->bad_idx < 0) {
+			ode->bad_idx = n + k;
+			ode->bad_t = t;
 		}
-	memcpy(ydot, u, (size_t)n * sizeof(double));
-	memcpy(ydot + n, r, (size_t)n * sizeof(double));
+		return 1;
+	}
+	memcpy(ydot, y + n, (size_t)n * sizeof(double));
 	return 0;
 }
