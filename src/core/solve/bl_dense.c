@@ -75,10 +75,10 @@ int bli_dense_setup(bl_ode *ode, bl_err *e)
 {
 	const bl_system *s = ode->s;
 	int64_t n = ode->n;
+	if (load_dofs(ode))
+		return bl_fail(e, "out of memory (load dofs)");
 	if (n > BLI_DENSE_MAX)
 		return 0;
-	if (load_dofs(ode))
-		return bl_fail(e, "out of memory (dense right-hand side)");
 	int64_t nx = 2 * n + ode->nld, nr = (n + BLI_DENSE_BLOCK - 1) / BLI_DENSE_BLOCK * BLI_DENSE_BLOCK;
 	double *X = calloc((size_t)(n * nx), sizeof(double));
 	ode->D = alloc_aligned(nr * nx);

@@ -47,13 +47,21 @@ struct bl_ode {
 	int use_ref;
 	double t_ref;
 	/* small systems (bl_dense.c): u' = D [q; u; r_L], D NULL above
-	   BLI_DENSE_MAX */
+	   BLI_DENSE_MAX; L for every system */
 	double *D;              /* n x (2n + nld), column-major */
 	double *xd;             /* 2n + nld: [q; u; r_L] */
 	double *ad;             /* nr: D [q; u; r_L] */
 	int64_t nr;             /* rows of D, n padded */
-	int64_t *ld;            /* the load dofs L */
+	int64_t *ld;            /* the load dofs L (all systems) */
 	int nld;
+	/* energy rates: the loads' of the last rhs, reused by bl_ode_power at
+	   the same t, force piece and velocities at L (bl_energy.c) */
+	int pc_ok, pc_ref;
+	double pc_t, pc_tref, pc_pw, pc_pf;
+	double *pc_u;           /* nld */
+	int64_t *Bp, *Bi;       /* B_jj and B_ij + B_ji (i < j) by column, CSC:
+				   u^T B u = sum x u_i u_j over them */
+	double *Bx;
 	/* work */
 	double *r, *wk;
 	/* counters and failure record */
@@ -105,8 +113,12 @@ void bli_contact_jac(const bli_contact *c, const double *u, double *cj);
 double bli_contact_loss(const bli_contact *c, const double *u);
 /* Energy stored in the elastic contacts, sum 1/2 kt z^2. */
 double bli_stored(const bl_ode *ode, const double *u);
-/* sum of f(t) over the forces into r (adds) */
-void bli_force_add(bl_ode *ode, double t, double *r);
+/* the energy rates f.u = pw and sum F_t c = pf of the loads at (t, u),
+ * kept by the rhs for bl_ode_power (bl_energy.c) */
+void bli_power_keep(bl_ode *ode, double t, const double *u, double pw, double pf);
+/* u^T B u: B's symmetric part in its upper triangle, built once */
+int bli_power_setup(bl_ode *ode, bl_err *e);
+void bli_power_free(bl_ode *ode);
 /* Newton matrix: friction derivatives at y, numeric assembly + factorization */
 void bli_jac_eval(bl_ode *ode, const double *y);
 int bli_newton_factor(bl_ode *ode, double gamma, bl_err *e);

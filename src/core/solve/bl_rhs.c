@@ -5,7 +5,9 @@
  * with f_fric = -sum_X N_X mu(c_X) w_X (MODEL.md section 5: -F_t on v_s,
  * -arm F_t on phi_s, +F_t on v_e), and for an elastic contact F_t = kt z
  * with its bristle's row kt z' = kt c - kt^2 |c| z / g(c) (bl_system.h).
- * M is factored once by KLU.
+ * M is factored once by KLU; a small system applies M^{-1} through the
+ * dense operator of bl_dense.c instead. The loads keep their energy rates
+ * for bl_ode_power (bl_energy.c), which BS23 asks for at every stage.
  */
 #include "solve/bl_ode.h"
 #include <math.h>
@@ -118,7 +120,7 @@ bl_ode *bl_ode_new(const bl_system *s, bl_err *e)
 		return NULL;
 	}
 	if (setup_contacts(ode, e) || factor_mass(ode, e) || bli_dense_setup(ode, e) ||
-	    bli_newton_pattern(ode, e)) {
+	    bli_power_setup(ode, e) || bli_newton_pattern(ode, e)) {
 		bl_ode_free(ode);
 		return NULL;
 	}
@@ -131,6 +133,7 @@ void bl_ode_free(bl_ode *ode)
 		return;
 	bli_newton_free(ode);
 	bli_dense_free(ode);
+	bli_power_free(ode);
 	if (ode->Mnum) klu_l_free_numeric(&ode->Mnum, &ode->kc);
 	if (ode->Msym) klu_l_free_symbolic(&ode->Msym, &ode->kc);
 	free(ode->c);
@@ -150,18 +153,29 @@ static double bristle_phi(const bli_contact *c, double v, double *dphi)
 	return fabs(v) / g;
 }
 
-double bli_contact_force(const bli_contact *c, const double *u, double v, double *fz)
+/* F_t of contact c at slip v (bli_contact_force), with *fz and, if loss
+ * is not NULL, its dissipation rate (bli_contact_loss, the same products) */
+static double contact_load(const bli_contact *c, const double *u, double v, double *fz, double *loss)
 {
 	int64_t dz = bli_zdof(c);
 	if (dz < 0) {
-		if (fz)
-			*fz = 0.0;
-		return c->N * c->law->mu(c->law, v, NULL);
+		double F = c->N * c->law->mu(c->law, v, NULL);
+		*fz = 0.0;
+		if (loss)
+			*loss = F * v;
+		return F;
 	}
-	double z = u[dz];
-	if (fz)
-		*fz = c->kt * (v - c->kt * bristle_phi(c, v, NULL) * z);
+	double z = u[dz], phi = bristle_phi(c, v, NULL);
+	*fz = c->kt * (v - c->kt * phi * z);
+	if (loss)
+		*loss = c->kt * c->kt * phi * z * z;
 	return c->kt * z;
+}
+
+double bli_contact_force(const bli_contact *c, const double *u, double v, double *fz)
+{
+	double f;
+	return contact_load(c, u, v, fz ? fz : &f, NULL);
 }
 
 /* rigid: C'_ab = N mu'(c) w_a w_b. Elastic, s slip dofs a, b and the
@@ -219,15 +233,6 @@ int bl_ode_max_order(const bl_ode *ode, const bl_run_opts *o)
 	return o->rtol >= 1e-4 ? 3 : o->rtol >= 1e-7 ? 4 : 5;
 }
 
-void bli_force_add(bl_ode *ode, double t, double *r)
-{
-	const bl_system *s = ode->s;
-	for (int k = 0; k < s->nforces; k++) {
-		const bl_force *f = &s->forces[k];
-		r[f->dof] += ode->use_ref ? bl_force_eval_piece(f, t, ode->t_ref) : bl_force_eval(f, t);
-	}
-}
-
 /* Index of the first non-finite entry of x[len], -1 if all are finite:
  * x_k * 0 is 0 for a finite x_k and NaN for Inf or NaN, so the sums below
  * are 0 unless some entry is not finite. Four sums, so the common case is
@@ -278,6 +283,30 @@ void bl_ode_contact_forces(const bl_ode *ode, const double *y, double *r)
 	}
 }
 
+/* r += f(t) + f_fric(u), and the energy rates of these loads into the
+ * cache that bl_ode_power reads (bl_energy.c): f.u and sum F_t c */
+static void loads(bl_ode *ode, double t, const double *u, double *r)
+{
+	const bl_system *s = ode->s;
+	double pw = 0.0, pf = 0.0;
+	for (int k = 0; k < s->nforces; k++) {
+		const bl_force *f = &s->forces[k];
+		double F = ode->use_ref ? bl_force_eval_piece(f, t, ode->t_ref) : bl_force_eval(f, t);
+		r[f->dof] += F;
+		pw += F * u[f->dof];
+	}
+	for (int k = 0; k < ode->nc; k++) {
+		const bli_contact *c = &ode->c[k];
+		double fz, loss, F = contact_load(c, u, bli_slip(c, u), &fz, &loss);
+		for (int l = 0; l < c->nd; l++)
+			r[c->dof[l]] -= c->w[l] * F;
+		if (bli_zdof(c) >= 0)
+			r[bli_zdof(c)] += fz;
+		pf += loss;
+	}
+	bli_power_keep(ode, t, u, pw, pf);
+}
+
 /* u' = M^{-1} r into a: dense D (bl_dense.c) for a small system, else the
  * three sparse products and a solve with the factored M; -1 if KLU fails */
 static int accel(bl_ode *ode, const double *y, double *r, double *a)
@@ -306,8 +335,7 @@ int bl_ode_rhs(bl_ode *ode, double t, const double *y, double *ydot)
 	if (check_finite(ode, t, y))
 		return -1;      /* the state itself is lost: unrecoverable */
 	memset(r, 0, (size_t)n * sizeof(double));
-	bli_force_add(ode, t, r);
-	bl_ode_contact_forces(ode, y, r);
+	loads(ode, t, y + n, r);
 	if (accel(ode, y, r, ydot + n))
 		return -1;
 	/* a non-finite acceleration from a finite state: recoverable, the
