@@ -54,6 +54,7 @@ static int ark_create(bli_run *r, double t0, const double *y0, bl_err *e)
 	r->ytmp = N_VNew_Serial(n2 + 3, r->ctx);
 	if (!r->y || !r->ytmp)
 		return bl_fail(e, "out of memory (ARKODE vectors)");
+	bli_nvec_fast(r->y); bli_nvec_fast(r->ytmp);   /* bl_nvec.c */
 	double *y = N_VGetArrayPointer(r->y);
 	memcpy(y, y0, (size_t)n2 * sizeof(double));
 	y[n2] = y[n2 + 1] = y[n2 + 2] = 0.0;

@@ -116,6 +116,7 @@ static int cv_create(bli_run *r, double t0, const double *y0, bl_err *e)
 	r->yq = N_VNew_Serial(3, r->ctx);
 	if (!r->y || !r->ytmp || !r->yq)
 		return bl_fail(e, "out of memory (CVODES vectors)");
+	bli_nvec_fast(r->y); bli_nvec_fast(r->ytmp); bli_nvec_fast(r->yq);   /* bl_nvec.c */
 	memcpy(N_VGetArrayPointer(r->y), y0, (size_t)n2 * sizeof(double));
 	N_VConst(0.0, r->yq);
 	r->mem = CVodeCreate(CV_BDF, r->ctx);

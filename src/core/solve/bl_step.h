@@ -81,6 +81,9 @@ static inline double bli_hmin(const bl_run_opts *o)
 	double a = o->t1 > -o->t0 ? o->t1 : -o->t0;
 	return 1e-14 * (a > 1.0 ? a : 1.0);
 }
+/* compiled kernels over a serial vector's operations (bl_nvec.c: the
+ * packaged SUNDIALS is built without optimisation); its clones inherit them */
+void bli_nvec_fast(N_Vector v);
 /* the custom Newton matrix and solver (bl_linsol.c) into r->A, r->LS */
 int bli_custom_ls(bli_run *r, bl_err *e);
 int bli_linsys(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix A, sunbooleantype jok,
