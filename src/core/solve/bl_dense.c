@@ -10,10 +10,12 @@
  * BLI_DENSE_MAX the 2n^2 of D outgrow the sparse path's O(nnz), and the
  * right-hand side stays sparse (bl_rhs.c).
  *
- * D's columns are padded to nr rows, a multiple of BLI_DENSE_BLOCK, and
- * the product runs over blocks of rows in vector registers (GCC vector
- * extensions, pairs: SSE2 on x86-64). Each row's sum
- * runs over the columns in order, so the result does not depend on nr.
+ * D is kept by blocks of BLI_DENSE_BLOCK rows (n padded to nr), and in each
+ * block only the columns with a nonzero there: M is block diagonal by
+ * blade, so on the couple two thirds of D are zero. The product runs over
+ * a block's columns in vector registers (GCC vector extensions, pairs:
+ * SSE2 on x86-64); each row sums its columns in order, as a plain dense
+ * product would (the left-out terms are exact zeros).
  */
 #include "solve/bl_ode.h"
 #include <stdlib.h>
@@ -60,34 +62,25 @@ static void sub_column(const bl_csc *A, int64_t j, double *x)
 		x[A->i[p]] -= A->x[p];
 }
 
-/* zeroed, 32-byte aligned doubles (vector loads) */
+/* zeroed, 64-byte aligned doubles (vector loads) */
 static double *alloc_aligned(int64_t len)
 {
-	size_t bytes = ((size_t)len * sizeof(double) + 63) / 64 * 64;
+	size_t bytes = ((size_t)(len > 0 ? len : 1) * sizeof(double) + 63) / 64 * 64;
 	double *x = aligned_alloc(64, bytes);
 	if (x)
 		memset(x, 0, bytes);
 	return x;
 }
 
-/* D, solved column by column (KLU needs them n long), then padded */
-int bli_dense_setup(bl_ode *ode, bl_err *e)
+/* X = D (n x nx, column-major): the columns of K, B + G, E_L solved with M */
+static double *dense_d(bl_ode *ode, int64_t nx, bl_err *e)
 {
 	const bl_system *s = ode->s;
 	int64_t n = ode->n;
-	if (load_dofs(ode))
-		return bl_fail(e, "out of memory (load dofs)");
-	if (n > BLI_DENSE_MAX)
-		return 0;
-	int64_t nx = 2 * n + ode->nld, nr = (n + BLI_DENSE_BLOCK - 1) / BLI_DENSE_BLOCK * BLI_DENSE_BLOCK;
 	double *X = calloc((size_t)(n * nx), sizeof(double));
-	ode->D = alloc_aligned(nr * nx);
-	ode->xd = malloc((size_t)nx * sizeof(double));
-	ode->ad = alloc_aligned(nr);
-	ode->nr = nr;
-	if (!X || !ode->D || !ode->xd || !ode->ad) {
-		free(X);
-		return bl_fail(e, "out of memory (dense right-hand side)");
+	if (!X) {
+		bl_fail(e, "out of memory (dense right-hand side)");
+		return NULL;
 	}
 	for (int64_t j = 0; j < n; j++) {
 		sub_column(s->K, j, X + j * n);
@@ -98,40 +91,97 @@ int bli_dense_setup(bl_ode *ode, bl_err *e)
 		X[(2 * n + k) * n + ode->ld[k]] = 1.0;
 	if (klu_l_solve(ode->Msym, ode->Mnum, n, nx, X, &ode->kc) != 1) {
 		free(X);
-		return bl_fail(e, "KLU: solve with the mass matrix failed (status %ld)", (long)ode->kc.status);
+		bl_fail(e, "KLU: solve with the mass matrix failed (status %ld)", (long)ode->kc.status);
+		return NULL;
 	}
-	for (int64_t j = 0; j < nx; j++)
-		memcpy(ode->D + j * nr, X + j * n, (size_t)n * sizeof(double));
-	free(X);
+	return X;
+}
+
+/* 1 if column j of X has a nonzero in the rows of block b */
+static int block_nonzero(const double *X, int64_t n, int64_t b, int64_t j)
+{
+	for (int64_t i = b * BLI_DENSE_BLOCK; i < (b + 1) * BLI_DENSE_BLOCK && i < n; i++)
+		if (X[j * n + i] != 0.0)
+			return 1;
 	return 0;
+}
+
+/* packs X by blocks of rows, the all-zero column pieces left out */
+static int pack(bl_ode *ode, const double *X, int64_t nx, bl_err *e)
+{
+	int64_t n = ode->n, nb = ode->nr / BLI_DENSE_BLOCK, cnt = 0;
+	for (int64_t b = 0; b < nb; b++)
+		for (int64_t j = 0; j < nx; j++)
+			cnt += block_nonzero(X, n, b, j);
+	ode->Dbp = malloc((size_t)(nb + 1) * sizeof(int64_t));
+	ode->Dbj = malloc((size_t)(cnt + 1) * sizeof(int64_t));
+	ode->D = alloc_aligned(cnt * BLI_DENSE_BLOCK);
+	if (!ode->Dbp || !ode->Dbj || !ode->D)
+		return bl_fail(e, "out of memory (dense right-hand side)");
+	int64_t k = 0;
+	for (int64_t b = 0; b < nb; b++) {
+		ode->Dbp[b] = k;
+		for (int64_t j = 0; j < nx; j++) {
+			if (!block_nonzero(X, n, b, j))
+				continue;
+			for (int64_t i = b * BLI_DENSE_BLOCK; i < (b + 1) * BLI_DENSE_BLOCK && i < n; i++)
+				ode->D[k * BLI_DENSE_BLOCK + i - b * BLI_DENSE_BLOCK] = X[j * n + i];
+			ode->Dbj[k++] = j;
+		}
+	}
+	ode->Dbp[nb] = k;
+	return 0;
+}
+
+int bli_dense_setup(bl_ode *ode, bl_err *e)
+{
+	int64_t n = ode->n;
+	if (load_dofs(ode))
+		return bl_fail(e, "out of memory (load dofs)");
+	if (n > BLI_DENSE_MAX)
+		return 0;
+	int64_t nx = 2 * n + ode->nld;
+	ode->nr = (n + BLI_DENSE_BLOCK - 1) / BLI_DENSE_BLOCK * BLI_DENSE_BLOCK;
+	ode->xd = malloc((size_t)nx * sizeof(double));
+	ode->ad = alloc_aligned(ode->nr);
+	if (!ode->xd || !ode->ad)
+		return bl_fail(e, "out of memory (dense right-hand side)");
+	double *X = dense_d(ode, nx, e);
+	if (!X)
+		return -1;
+	int rc = pack(ode, X, nx, e);
+	free(X);
+	return rc;
 }
 
 void bli_dense_free(bl_ode *ode)
 {
 	free(ode->D);
+	free(ode->Dbp);
+	free(ode->Dbj);
 	free(ode->xd);
 	free(ode->ad);
 	free(ode->ld);
 	ode->D = ode->xd = ode->ad = NULL;
-	ode->ld = NULL;
+	ode->ld = ode->Dbp = ode->Dbj = NULL;
 	ode->nld = 0;
 }
 
-/* a[nr] = D x, D nr x nx column-major, nr a multiple of BLI_DENSE_BLOCK */
-static void matvec(const double *D, int64_t nr, int64_t nx, const double *x, double *a)
+/* a[nr] = D x over the packed blocks: each row sums its columns in order */
+static void matvec(const bl_ode *ode, const double *x, double *a)
 {
-	for (int64_t i = 0; i < nr; i += BLI_DENSE_BLOCK) {
+	for (int64_t b = 0; b < ode->nr / BLI_DENSE_BLOCK; b++) {
 		bli_v2 s0 = { 0, 0 }, s1 = { 0, 0 }, s2 = { 0, 0 }, s3 = { 0, 0 };
-		const double *p = D + i;
-		for (int64_t j = 0; j < nx; j++, p += nr) {
-			bli_v2 xj = { x[j], x[j] };
-			const bli_v2 *c = (const bli_v2 *)p;
+		for (int64_t k = ode->Dbp[b]; k < ode->Dbp[b + 1]; k++) {
+			double v = x[ode->Dbj[k]];
+			bli_v2 xj = { v, v };
+			const bli_v2 *c = (const bli_v2 *)(ode->D + k * BLI_DENSE_BLOCK);
 			s0 += c[0] * xj;
 			s1 += c[1] * xj;
 			s2 += c[2] * xj;
 			s3 += c[3] * xj;
 		}
-		bli_v2 *o = (bli_v2 *)(a + i);
+		bli_v2 *o = (bli_v2 *)(a + b * BLI_DENSE_BLOCK);
 		o[0] = s0; o[1] = s1; o[2] = s2; o[3] = s3;
 	}
 }
@@ -144,6 +194,6 @@ void bli_dense_accel(bl_ode *ode, const double *y, const double *r, double *a)
 	memcpy(x, y, (size_t)(2 * n) * sizeof(double));
 	for (int k = 0; k < ode->nld; k++)
 		x[2 * n + k] = r[ode->ld[k]];
-	matvec(ode->D, ode->nr, 2 * n + ode->nld, x, ode->ad);
+	matvec(ode, x, ode->ad);
 	memcpy(a, ode->ad, (size_t)n * sizeof(double));
 }

@@ -48,7 +48,9 @@ struct bl_ode {
 	double t_ref;
 	/* small systems (bl_dense.c): u' = D [q; u; r_L], D NULL above
 	   BLI_DENSE_MAX; L for every system */
-	double *D;              /* n x (2n + nld), column-major */
+	double *D;              /* n x (2n + nld) by blocks of rows, packed */
+	int64_t *Dbp, *Dbj;     /* block b: pieces Dbp[b] .. Dbp[b+1]-1 of
+				   columns Dbj[k], BLI_DENSE_BLOCK rows each */
 	double *xd;             /* 2n + nld: [q; u; r_L] */
 	double *ad;             /* nr: D [q; u; r_L] */
 	int64_t nr;             /* rows of D, n padded */
