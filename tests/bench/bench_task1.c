@@ -11,11 +11,20 @@
  * errors are measured against the FULL model's tight reference, so they
  * include the truncation error of the reduction. Wall times of the task-1
  * and cb lines are the minimum of BENCH_REPEAT runs (default 3), those of
- * the full ring of BENCH_RING_REPEAT (default 1). */
+ * the full ring of BENCH_RING_REPEAT (default 1).
+ *
+ * Also: task1_default_* (a plain run: the shell's defaults), the tight
+ * reference's own error (task1_ref_err_est: against the same at a 10x
+ * tighter rtol), the cost of one evaluation on states of a run (rhs_ns,
+ * jac_ns: one Newton setup, newton_solve_ns; _reduced for reduce=6), and
+ * where the steps go (bench_where): steps, wall time and error-test
+ * failures by the contacts' state at the step, and the state components
+ * that limit the error test most often. */
 #include "bl_model.h"
 #include "bl_integrate.h"
 #include "bl_friction.h"
 #include "bl_reduce.h"
+#include "solve/bl_step.h"   /* bench-only: the stepper, stepped here (bench_where) */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -106,6 +115,230 @@ static rec new_rec(const bl_system *s)
 	r.dof = s->blades[1].shroud_v;
 	r.v = calloc(NS, sizeof(double));
 	return r;
+}
+
+
+/* ---- one evaluation: rhs_ns, jac_ns, newton_solve_ns ----
+ * The states are those of a run (every output of the default run), so
+ * the contacts' branches are realistic. Each figure is the minimum over
+ * NREP_EVAL passes of the mean time of one call over all the states. */
+#define NREP_EVAL 7
+#define EVAL_GAMMA 1e-5   /* a typical h l_0 of the BDF runs (s^2 scale: h ~ 1e-5 s) */
+
+typedef struct {
+	int64_t n2;
+	long ns, cap;
+	double *t, *y;          /* ns states of 2n */
+} states;
+
+static int on_state(void *ctx, double t, const double *q, const double *qd, const bl_run_info *in)
+{
+	states *st = ctx;
+	(void)qd;
+	if (st->ns < st->cap) {
+		st->t[st->ns] = t;
+		memcpy(st->y + st->ns * st->n2, q, (size_t)st->n2 * sizeof(double));  /* qd == q + n */
+		st->ns++;
+	}
+	(void)in;
+	return 0;
+}
+
+static double now_wall(void)
+{
+	struct timespec a;
+	clock_gettime(CLOCK_MONOTONIC, &a);
+	return (double)a.tv_sec + 1e-9 * (double)a.tv_nsec;
+}
+
+/* ns per call of what (0 rhs, 1 Newton setup, 2 Newton solve) over the states */
+static double eval_ns(bl_ode *ode, const states *st, int what, double *w1, double *w2)
+{
+	bl_err e;
+	double best = INFINITY;
+	if (what == 2 && bl_ode_newton_setup(ode, EVAL_GAMMA, st->y, &e)) {
+		fprintf(stderr, "bench: %s\n", e.msg);
+		exit(1);
+	}
+	for (int rep = 0; rep < NREP_EVAL; rep++) {
+		double a = now_wall();
+		for (long k = 0; k < st->ns; k++) {
+			const double *y = st->y + k * st->n2;
+			int f = what == 0 ? bl_ode_rhs(ode, st->t[k], y, w1)
+				: what == 1 ? bl_ode_newton_setup(ode, EVAL_GAMMA, y, &e)
+					    : bl_ode_newton_solve(ode, y, w2);
+			if (f) { fprintf(stderr, "bench: evaluation %d failed\n", what); exit(1); }
+		}
+		double dt = (now_wall() - a) / (double)st->ns;
+		if (dt < best) best = dt;
+	}
+	return 1e9 * best;
+}
+
+/* rhs_ns, jac_ns and newton_solve_ns of s (name: "" or "_reduced") on
+ * the states of its default run */
+static void bench_eval(const bl_system *s, const char *name)
+{
+	bl_run_opts o;
+	bl_run_opts_default(&o);
+	o.t1 = 1.0; o.dt_out = 1e-4;
+	states st = { 2 * s->n, 0, NS, NULL, NULL };
+	st.t = malloc(NS * sizeof(double));
+	st.y = malloc((size_t)(NS * st.n2) * sizeof(double));
+	double *w1 = malloc((size_t)st.n2 * sizeof(double)), *w2 = malloc((size_t)st.n2 * sizeof(double));
+	bl_err e;
+	bl_run_result res;
+	if (!st.t || !st.y || !w1 || !w2) { fprintf(stderr, "bench: out of memory\n"); exit(1); }
+	if (bl_integrate(s, &o, on_state, &st, &res, &e)) { fprintf(stderr, "bench: %s\n", e.msg); exit(1); }
+	bl_ode *ode = bl_ode_new(s, &e);
+	if (!ode) { fprintf(stderr, "bench: %s\n", e.msg); exit(1); }
+	printf("rhs%s_states: %lld\n", name, (long long)st.n2);
+	printf("rhs%s_ns: %.0f\n", name, eval_ns(ode, &st, 0, w1, w2));
+	printf("jac%s_ns: %.0f\n", name, eval_ns(ode, &st, 1, w1, w2));
+	printf("newton_solve%s_ns: %.0f\n", name, eval_ns(ode, &st, 2, w1, w2));
+	bl_ode_free(ode);
+	free(st.t); free(st.y); free(w1); free(w2);
+}
+
+/* ---- where the steps go ----
+ * The run is stepped here through the stepper itself (bl_step.h, as
+ * bl_integrate does for one smooth piece: task 1 has no force edges), so
+ * after every step the contacts' state and the stepper's weighted local
+ * error estimate can be read without a hook in the normal run. A step is
+ * a crossing if some contact's slip passes a kink of its law between the
+ * step's ends, else micro-slip if some contact is in the band |c| < c_r
+ * (the largest kink) at either end, else slip. The error-test limit of a
+ * step is the component with the largest |local error x weight|. */
+enum { ST_SLIP, ST_MICRO, ST_CROSS, ST_NCLASS };
+static const char *const st_name[ST_NCLASS] = { "slip", "microslip", "crossing" };
+
+static int step_class(const bl_ode *ode, const double *u0, const double *u1, int *both)
+{
+	int micro = 0;
+	*both = ode->nc > 0;
+	for (int k = 0; k < ode->nc; k++) {
+		const bli_contact *c = &ode->c[k];
+		double a = bli_slip(c, u0), b = bli_slip(c, u1), band = 0;
+		for (int j = 0; j < c->law->nkinks; j++) {
+			double kv = c->law->kinks[j];
+			if ((a - kv) * (b - kv) < 0)
+				return ST_CROSS;
+			band = fmax(band, fabs(kv));
+		}
+		int in = fabs(a) < band || fabs(b) < band;
+		micro |= in;
+		*both &= in;
+	}
+	return micro ? ST_MICRO : ST_SLIP;
+}
+
+/* "u 29: phi of the shroud of blade 2" for state component k */
+static void comp_name(const bl_system *s, int64_t k, char *buf, size_t len)
+{
+	int64_t n = s->n, d = k % n;
+	const char *qu = k < n ? "q" : "u";
+	static const char *const comp[] = { "v", "psi", "phi" };
+	for (int b = 0; b < s->nblades; b++) {
+		const bl_blade_dofs *bd = &s->blades[b];
+		if (d < bd->first || d >= bd->first + 3 * (int64_t)bd->nnodes)
+			continue;
+		int node = (int)((d - bd->first) / 3) + 1;
+		snprintf(buf, len, "%s_%lld_%s_blade%d_node%d%s", qu, (long long)d, comp[(d - bd->first) % 3],
+			 b + 1, node, node == bd->nnodes ? "_shroud" : "");
+		return;
+	}
+	for (int e = 0; e < s->nelements; e++)
+		if (s->element_dof[e] == d) {
+			snprintf(buf, len, "%s_%lld_ve_element%d", qu, (long long)d, e + 1);
+			return;
+		}
+	snprintf(buf, len, "%s_%lld_modal_coordinate", qu, (long long)d);
+}
+
+typedef struct {
+	long steps[ST_NCLASS], fails[ST_NCLASS], both_micro;
+	double wall[ST_NCLASS];
+	long *limit;            /* 2n: steps limited by each component */
+} where;
+
+/* steps one smooth piece [0, t1] of s with o, tallying into w */
+static void step_all(const bl_system *s, const bl_run_opts *o, where *w)
+{
+	bl_err e;
+	bli_run r;
+	memset(&r, 0, sizeof r);
+	const bli_stepper *sp = o->method == BL_METHOD_BS23 ? &bli_arkode_stepper : &bli_cvode_stepper;
+	for (int k = 0; k < s->nforces; k++)
+		if (bl_force_next_edge(&s->forces[k], o->t0) < o->t1) {
+			fprintf(stderr, "bench: a force edge inside the run\n");
+			exit(1);
+		}
+	int64_t n2 = 2 * s->n;
+	double *y0 = calloc((size_t)n2, sizeof(double)), *u0 = malloc((size_t)s->n * sizeof(double));
+	r.ode = bl_ode_new(s, &e);
+	r.o = o; r.n = s->n;
+	r.atol_v = o->atol_v > 0 ? o->atol_v : 1000.0 * o->atol;
+	if (!y0 || !u0 || !r.ode || SUNContext_Create(NULL, &r.ctx) != 0) { fprintf(stderr, "bench: setup\n"); exit(1); }
+	r.ode->use_ref = 1;
+	r.ode->t_ref = 0.5 * (o->t0 + o->t1);
+	if (sp->create(&r, o->t0, y0, &e) || sp->set_stop(&r, o->t1, &e)) { fprintf(stderr, "bench: %s\n", e.msg); exit(1); }
+	memset(u0, 0, (size_t)s->n * sizeof(double));
+	long fails0 = 0;
+	for (;;) {
+		double t, a = now_wall();
+		int f = sp->step(&r, &t, &e);
+		double dt = now_wall() - a;
+		if (f == BLI_STEP_FAIL) { fprintf(stderr, "bench: %s\n", e.msg); exit(1); }
+		const double *y = N_VGetArrayPointer(r.y);
+		int both, c = step_class(r.ode, u0, y + s->n, &both);
+		bl_stats now;
+		memset(&now, 0, sizeof now);
+		sp->stats(&r, &now);
+		w->steps[c]++;
+		w->wall[c] += dt;
+		w->fails[c] += now.err_test_fails - fails0;
+		fails0 = now.err_test_fails;
+		w->both_micro += c == ST_MICRO && both;
+		int64_t k = sp->worst(&r);
+		if (k >= 0 && k < n2) w->limit[k]++;
+		memcpy(u0, y + s->n, (size_t)s->n * sizeof(double));
+		if (f == BLI_STEP_TSTOP || t >= o->t1) break;
+	}
+	sp->destroy(&r);
+	SUNContext_Free(&r.ctx);
+	bl_ode_free(r.ode);
+	free(y0); free(u0);
+}
+
+/* prints prefix_steps_slip: ... for the run of s with o */
+static void bench_where(const bl_system *s, const bl_run_opts *o, const char *prefix)
+{
+	where w;
+	memset(&w, 0, sizeof w);
+	w.limit = calloc((size_t)(2 * s->n), sizeof(long));
+	if (!w.limit) { fprintf(stderr, "bench: out of memory\n"); exit(1); }
+	step_all(s, o, &w);
+	long tot = 0;
+	for (int c = 0; c < ST_NCLASS; c++) tot += w.steps[c];
+	printf("%s_steps_total: %ld\n", prefix, tot);
+	for (int c = 0; c < ST_NCLASS; c++) {
+		printf("%s_steps_%s: %ld\n", prefix, st_name[c], w.steps[c]);
+		printf("%s_steps_%s_wall_s: %.3f\n", prefix, st_name[c], w.wall[c]);
+		printf("%s_steps_%s_err_test_fails: %ld\n", prefix, st_name[c], w.fails[c]);
+	}
+	printf("%s_steps_microslip_both: %ld\n", prefix, w.both_micro);
+	for (int top = 1; top <= 3; top++) {
+		int64_t b = -1;
+		for (int64_t k = 0; k < 2 * s->n; k++)
+			if (w.limit[k] > 0 && (b < 0 || w.limit[k] > w.limit[b])) b = k;
+		if (b < 0) break;
+		char name[120];
+		comp_name(s, b, name, sizeof name);
+		printf("%s_errtest_limit_%s: %s %.3f\n", prefix, top == 1 ? "top" : top == 2 ? "second" : "third",
+		       name, (double)w.limit[b] / (double)(tot > 0 ? tot : 1));
+		w.limit[b] = 0;
+	}
+	free(w.limit);
 }
 
 static int repeats(void)
@@ -233,6 +466,12 @@ int main(void)
 	bl_run_result rr = run(s, BL_METHOD_BDF, 1e-8, 1e-13, 0, 5, 1.0, &ref);
 	printf("task1_reference_wall_s: %.3f\n", rr.wall_s);
 	printf("task1_reference_steps: %ld\n", rr.stats.steps);
+	/* the reference's own error: the same at a 10x tighter tolerance */
+	rec ref2 = new_rec(s);
+	run(s, BL_METHOD_BDF, 1e-9, 1e-14, 0, 5, 1.0, &ref2);
+	printf("task1_ref_check_rtol: %.3g\n", 1e-9);
+	printf("task1_ref_err_est: %.3g\n", rel_err(&ref, &ref2));
+	free(ref2.v);
 
 	/* BDF: default order limit 3 without and with events, and order 5, at the
 	   same tolerances; the default (order 3, events off) is task1_bdf */
@@ -271,6 +510,31 @@ int main(void)
 	printf("task1_newton_iters: %ld\n", rb.stats.nonlin_iters);
 	printf("task1_newton_conv_fails: %ld\n", rb.stats.nonlin_conv_fails);
 	printf("task1_bdf_energy_balance_rel: %.3g\n", fabs(rb.energy.balance) / fabs(rb.energy.work));
+
+	/* the shell's defaults, what a plain run does (sh_bl_cmd_run.c: BDF,
+	   rtol 1e-6, atol 1e-10, order from rtol, events off, dt 1e-4) */
+	bl_run_opts od;
+	bl_run_opts_default(&od);
+	od.t1 = 1.0; od.dt_out = 1e-4;
+	bl_run_result rd = run_min(s, od.method, od.rtol, od.atol, od.events, od.max_order, 1.0, &a, nrep);
+	printf("task1_default_wall_s: %.3f\n", rd.wall_s);
+	printf("task1_default_rel_err: %.3g\n", rel_err(&a, &ref));
+	printf("task1_default_steps: %ld\n", rd.stats.steps);
+	printf("task1_default_rhs_evals: %ld\n", rd.stats.rhs_evals);
+
+	/* one evaluation, full and reduced (reduce=6), and where the steps go:
+	   the default run, the bench's BDF and the reduced BS23 */
+	double tcb;
+	bl_reduction *r6 = reduce(s, 6, &tcb);
+	bench_eval(s, "");
+	bench_eval(bl_reduction_system(r6), "_reduced");
+	bench_where(s, &od, "task1");
+	bl_run_opts ob = od;
+	ob.rtol = rtol; ob.atol = atol;
+	bench_where(s, &ob, "task1_bdf");
+	ob.method = BL_METHOD_BS23;
+	bench_where(bl_reduction_system(r6), &ob, "task1_cb6_bs23");
+	bl_reduction_free(r6);
 
 	/* BS23 at an accuracy no better than BDF's: loosen until its error is >= BDF's */
 	double rt = rtol, at = atol, es = 0;
