@@ -25,17 +25,28 @@
 #define LEN(v) NV_LENGTH_S(v)
 #define DAT(v) NV_DATA_S(v)
 
+/* pairs of doubles, any 8-byte alignment (GCC vector extension) */
+typedef double bli_v2u __attribute__((vector_size(16), aligned(8)));
+#define V2(p) (*(bli_v2u *)(p))
+#define CV2(p) (*(const bli_v2u *)(p))
+
+/* z = a x + b y, as a (x + y) for a = b and a (x - y) for a = -b; by pairs */
 static void lin_sum(sunrealtype a, N_Vector x, sunrealtype b, N_Vector y, N_Vector z)
 {
-	sunindextype n = LEN(z);
+	sunindextype n = LEN(z), m = n & ~(sunindextype)1, i;
 	const sunrealtype *xd = DAT(x), *yd = DAT(y);
 	sunrealtype *zd = DAT(z);
-	if (a == b)
-		for (sunindextype i = 0; i < n; i++) zd[i] = a * (xd[i] + yd[i]);
-	else if (a == -b)
-		for (sunindextype i = 0; i < n; i++) zd[i] = a * (xd[i] - yd[i]);
-	else
-		for (sunindextype i = 0; i < n; i++) zd[i] = a * xd[i] + b * yd[i];
+	bli_v2u va = { a, a }, vb = { b, b };
+	if (a == b) {
+		for (i = 0; i < m; i += 2) V2(zd + i) = va * (CV2(xd + i) + CV2(yd + i));
+		for (; i < n; i++) zd[i] = a * (xd[i] + yd[i]);
+	} else if (a == -b) {
+		for (i = 0; i < m; i += 2) V2(zd + i) = va * (CV2(xd + i) - CV2(yd + i));
+		for (; i < n; i++) zd[i] = a * (xd[i] - yd[i]);
+	} else {
+		for (i = 0; i < m; i += 2) V2(zd + i) = va * CV2(xd + i) + vb * CV2(yd + i);
+		for (; i < n; i++) zd[i] = a * xd[i] + b * yd[i];
+	}
 }
 
 static void vconst(sunrealtype c, N_Vector z)
@@ -60,9 +71,12 @@ static void vdiv(N_Vector x, N_Vector y, N_Vector z)
 
 static void scale(sunrealtype c, N_Vector x, N_Vector z)
 {
+	sunindextype n = LEN(z), m = n & ~(sunindextype)1, i;
 	const sunrealtype *xd = DAT(x);
 	sunrealtype *zd = DAT(z);
-	for (sunindextype i = 0; i < LEN(z); i++) zd[i] = c * xd[i];
+	bli_v2u vc = { c, c };
+	for (i = 0; i < m; i += 2) V2(zd + i) = vc * CV2(xd + i);
+	for (; i < n; i++) zd[i] = c * xd[i];
 }
 
 static void vabs(N_Vector x, N_Vector z)
