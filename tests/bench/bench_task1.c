@@ -121,7 +121,7 @@ static rec new_rec(const bl_system *s)
 /* ---- one evaluation: rhs_ns, jac_ns, newton_solve_ns ----
  * The states are those of a run (every output of the default run), so
  * the contacts' branches are realistic. Each figure is the minimum over
- * NREP_EVAL passes of the mean time of one call over all the states. */
+ * NREP_EVAL passes of the mean CPU time of one call over all the states. */
 #define NREP_EVAL 7
 #define EVAL_GAMMA 1e-5   /* a typical h l_0 of the BDF runs (s^2 scale: h ~ 1e-5 s) */
 
@@ -151,6 +151,15 @@ static double now_wall(void)
 	return (double)a.tv_sec + 1e-9 * (double)a.tv_nsec;
 }
 
+/* CPU time of this thread, s: the ns figures below are taken on it, so
+ * that other processes on a shared machine do not enter them */
+static double now_cpu(void)
+{
+	struct timespec a;
+	clock_gettime(CLOCK_THREAD_CPUTIME_ID, &a);
+	return (double)a.tv_sec + 1e-9 * (double)a.tv_nsec;
+}
+
 /* ns per call of what (0 rhs, 1 Newton setup, 2 Newton solve) over the states */
 static double eval_ns(bl_ode *ode, const states *st, int what, double *w1, double *w2)
 {
@@ -161,7 +170,7 @@ static double eval_ns(bl_ode *ode, const states *st, int what, double *w1, doubl
 		exit(1);
 	}
 	for (int rep = 0; rep < NREP_EVAL; rep++) {
-		double a = now_wall();
+		double a = now_cpu();
 		for (long k = 0; k < st->ns; k++) {
 			const double *y = st->y + k * st->n2;
 			int f = what == 0 ? bl_ode_rhs(ode, st->t[k], y, w1)
@@ -169,7 +178,7 @@ static double eval_ns(bl_ode *ode, const states *st, int what, double *w1, doubl
 					    : bl_ode_newton_solve(ode, y, w2);
 			if (f) { fprintf(stderr, "bench: evaluation %d failed\n", what); exit(1); }
 		}
-		double dt = (now_wall() - a) / (double)st->ns;
+		double dt = (now_cpu() - a) / (double)st->ns;
 		if (dt < best) best = dt;
 	}
 	return 1e9 * best;
@@ -455,6 +464,33 @@ static void bench_cb_ring(const bl_system *sr, int nel, int K, int bdf, const re
 	bl_reduction_free(r);
 }
 
+/* The shell's defaults at task 1, what a plain run does (sh_bl_cmd_run.c:
+ * BDF, rtol 1e-6, atol 1e-10, order from rtol, events off, dt 1e-4); one
+ * evaluation, full and reduced (reduce=6); and where the steps go in the
+ * default run, the bench's BDF and the reduced BS23 at (rtol, atol). */
+static void bench_default(const bl_system *s, const rec *ref, rec *a, int nrep, double rtol, double atol)
+{
+	bl_run_opts od;
+	bl_run_opts_default(&od);
+	od.t1 = 1.0; od.dt_out = 1e-4;
+	bl_run_result rd = run_min(s, od.method, od.rtol, od.atol, od.events, od.max_order, 1.0, a, nrep);
+	printf("task1_default_wall_s: %.3f\n", rd.wall_s);
+	printf("task1_default_rel_err: %.3g\n", rel_err(a, ref));
+	printf("task1_default_steps: %ld\n", rd.stats.steps);
+	printf("task1_default_rhs_evals: %ld\n", rd.stats.rhs_evals);
+	double tcb;
+	bl_reduction *r6 = reduce(s, 6, &tcb);
+	bench_eval(s, "");
+	bench_eval(bl_reduction_system(r6), "_reduced");
+	bench_where(s, &od, "task1");
+	bl_run_opts ob = od;
+	ob.rtol = rtol; ob.atol = atol;
+	bench_where(s, &ob, "task1_bdf");
+	ob.method = BL_METHOD_BS23;
+	bench_where(bl_reduction_system(r6), &ob, "task1_cb6_bs23");
+	bl_reduction_free(r6);
+}
+
 int main(void)
 {
 	double rtol = 3e-3, atol = 1e-8;   /* the accuracy class of the bench: v2 error < 1e-3 */
@@ -511,30 +547,7 @@ int main(void)
 	printf("task1_newton_conv_fails: %ld\n", rb.stats.nonlin_conv_fails);
 	printf("task1_bdf_energy_balance_rel: %.3g\n", fabs(rb.energy.balance) / fabs(rb.energy.work));
 
-	/* the shell's defaults, what a plain run does (sh_bl_cmd_run.c: BDF,
-	   rtol 1e-6, atol 1e-10, order from rtol, events off, dt 1e-4) */
-	bl_run_opts od;
-	bl_run_opts_default(&od);
-	od.t1 = 1.0; od.dt_out = 1e-4;
-	bl_run_result rd = run_min(s, od.method, od.rtol, od.atol, od.events, od.max_order, 1.0, &a, nrep);
-	printf("task1_default_wall_s: %.3f\n", rd.wall_s);
-	printf("task1_default_rel_err: %.3g\n", rel_err(&a, &ref));
-	printf("task1_default_steps: %ld\n", rd.stats.steps);
-	printf("task1_default_rhs_evals: %ld\n", rd.stats.rhs_evals);
-
-	/* one evaluation, full and reduced (reduce=6), and where the steps go:
-	   the default run, the bench's BDF and the reduced BS23 */
-	double tcb;
-	bl_reduction *r6 = reduce(s, 6, &tcb);
-	bench_eval(s, "");
-	bench_eval(bl_reduction_system(r6), "_reduced");
-	bench_where(s, &od, "task1");
-	bl_run_opts ob = od;
-	ob.rtol = rtol; ob.atol = atol;
-	bench_where(s, &ob, "task1_bdf");
-	ob.method = BL_METHOD_BS23;
-	bench_where(bl_reduction_system(r6), &ob, "task1_cb6_bs23");
-	bl_reduction_free(r6);
+	bench_default(s, &ref, &a, nrep, rtol, atol);
 
 	/* BS23 at an accuracy no better than BDF's: loosen until its error is >= BDF's */
 	double rt = rtol, at = atol, es = 0;
