@@ -241,11 +241,21 @@ static int step_class(const bl_ode *ode, const double *u0, const double *u1, int
 	return micro ? ST_MICRO : ST_SLIP;
 }
 
-/* "u 29: phi of the shroud of blade 2" for state component k */
-static void comp_name(const bl_system *s, int64_t k, char *buf, size_t len)
+/* "u_18_phi_blade2_node1" for state component k; a modal coordinate of
+ * the reduction red (NULL: none) by blade, mode and its frequency */
+static void comp_name(const bl_system *s, const bl_reduction *red, int64_t k, char *buf, size_t len)
 {
 	int64_t n = s->n, d = k % n;
 	const char *qu = k < n ? "q" : "u";
+	for (int b = 0; red && b < s->nblades; b++) {
+		int64_t f = bl_reduction_modal_first(red, b);
+		int nf, m = (int)(d - f);
+		const double *fr = bl_reduction_fi_freq(red, b, &nf);
+		if (m >= 0 && m < bl_reduction_nmodes(red, b) && fr && m < nf) {
+			snprintf(buf, len, "%s_%lld_blade%d_mode%d_%.0fHz", qu, (long long)d, b + 1, m + 1, fr[m]);
+			return;
+		}
+	}
 	static const char *const comp[] = { "v", "psi", "phi" };
 	for (int b = 0; b < s->nblades; b++) {
 		const bl_blade_dofs *bd = &s->blades[b];
@@ -320,7 +330,7 @@ static void step_all(const bl_system *s, const bl_run_opts *o, where *w)
 }
 
 /* prints prefix_steps_slip: ... for the run of s with o */
-static void bench_where(const bl_system *s, const bl_run_opts *o, const char *prefix)
+static void bench_where(const bl_system *s, const bl_reduction *red, const bl_run_opts *o, const char *prefix)
 {
 	where w;
 	memset(&w, 0, sizeof w);
@@ -342,7 +352,7 @@ static void bench_where(const bl_system *s, const bl_run_opts *o, const char *pr
 			if (w.limit[k] > 0 && (b < 0 || w.limit[k] > w.limit[b])) b = k;
 		if (b < 0) break;
 		char name[120];
-		comp_name(s, b, name, sizeof name);
+		comp_name(s, red, b, name, sizeof name);
 		printf("%s_errtest_limit_%s: %s %.3f\n", prefix, top == 1 ? "top" : top == 2 ? "second" : "third",
 		       name, (double)w.limit[b] / (double)(tot > 0 ? tot : 1));
 		w.limit[b] = 0;
@@ -482,12 +492,12 @@ static void bench_default(const bl_system *s, const rec *ref, rec *a, int nrep, 
 	bl_reduction *r6 = reduce(s, 6, &tcb);
 	bench_eval(s, "");
 	bench_eval(bl_reduction_system(r6), "_reduced");
-	bench_where(s, &od, "task1");
+	bench_where(s, NULL, &od, "task1");
 	bl_run_opts ob = od;
 	ob.rtol = rtol; ob.atol = atol;
-	bench_where(s, &ob, "task1_bdf");
+	bench_where(s, NULL, &ob, "task1_bdf");
 	ob.method = BL_METHOD_BS23;
-	bench_where(bl_reduction_system(r6), &ob, "task1_cb6_bs23");
+	bench_where(bl_reduction_system(r6), r6, &ob, "task1_cb6_bs23");
 	bl_reduction_free(r6);
 }
 
