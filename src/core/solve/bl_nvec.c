@@ -25,8 +25,9 @@
 #define LEN(v) NV_LENGTH_S(v)
 #define DAT(v) NV_DATA_S(v)
 
-/* pairs of doubles, any 8-byte alignment (GCC vector extension) */
-typedef double bli_v2u __attribute__((vector_size(16), aligned(8)));
+/* pairs of doubles, any 8-byte alignment (GCC vector extension), read and
+ * written over double arrays: may_alias says so to the optimiser */
+typedef double bli_v2u __attribute__((vector_size(16), aligned(8), may_alias));
 #define V2(p) (*(bli_v2u *)(p))
 #define CV2(p) (*(const bli_v2u *)(p))
 
