@@ -139,8 +139,9 @@ typedef struct bl_run_opts {
 	volatile int *interrupt;/* checked after every step; NULL: none */
 	const bl_sens_spec *sens; /* forward sensitivities (NULL: none), delivered
 				   in bl_run_info.sens; such a run integrates no
-				   energy: work, visc, fric stay 0 (kin, pot
-				   are given, balance is not closed) */
+				   energy and its outputs carry only the state
+				   and s: info.energy, slip, ftan and stats
+				   stay 0 (the result has the statistics) */
 	int sens_loose;         /* with sens: 1 leaves the sensitivities out of
 				   the error test: they ride on the state's
 				   steps (fit Jacobians; test_bl_fit_sens: a

@@ -185,6 +185,13 @@ static int deliver(drv *d, double t, const double *y, const double *quad)
 	memset(&info, 0, sizeof info);
 	info.n = ode->n;
 	info.index = d->it.k;
+	d->acc.outputs++;
+	if (d->so) {   /* sensitivities: state and s only (bl_run_opts.sens) */
+		info.nsens = d->r.o->sens->np;
+		info.sens = (const double *const *)d->so;
+		d->it.k++;
+		return d->out && d->out(d->ctx, t, y, y + ode->n, &info) ? 1 : 0;
+	}
 	energy_at(d, y, quad, &info.energy);
 	d->res->energy = info.energy;
 	for (int k = 0; k < ode->nc; k++) {
@@ -195,9 +202,6 @@ static int deliver(drv *d, double t, const double *y, const double *quad)
 	info.ncontacts = ode->nc;
 	info.slip = d->slip;
 	info.ftan = d->ftan;
-	info.nsens = d->so ? d->r.o->sens->np : 0;
-	info.sens = (const double *const *)d->so;
-	d->acc.outputs++;
 	fill_stats(d, &info.stats);
 	d->it.k++;
 	if (d->out && d->out(d->ctx, t, y, y + ode->n, &info))
