@@ -9,6 +9,8 @@
  *     integration (bl_integrate with our own output callback);
  *   - its Jacobian from CVODES sensitivities against central differences
  *     of the residual function;
+ *   - the stop test's floor at rtol (bl_lsq_ftol): a fit that stops no
+ *     later and still finds the f_d of a tight fit;
  *   - the reduce=K check (bl_reduce_check) against the interior dof count. */
 #include <math.h>
 #include <stdlib.h>
@@ -254,6 +256,67 @@ static void test_reduce_check(void)
 	bl_model_free(m);
 }
 
+/* The stop test's floor (bl_lsq_ftol): ftol, not below rtol. The record
+ * is a tight direct run with c_r = 0.002 (the model has 0.001, so the fit
+ * keeps a misfit, as real ones do). f_d is fitted from 0.33 three times: at
+ * rtol 1e-9 and ftol 1e-10 (the reference), and with runs at rtol 1e-4 as
+ * diagnose makes them, without and with the floor. With it the fit stops no
+ * later (the paths agree up to the stop) and finds the reference's f_d to
+ * 1e-3 (the loose runs' own bias is 6e-4 of it). */
+static void test_noise_floor(void)
+{
+	bl_err e = { "" };
+	bl_model *m = rig();
+	bl_run_opts o;
+	bl_run_opts_default(&o);
+	o.rtol = 1e-9, o.atol = 1e-14;
+	bl_law law0 = m->fric[0].law;
+	direct *rec = calloc(1, sizeof *rec);
+	double q[4];
+	memcpy(q, m->fric[0].law.p, sizeof q);
+	q[3] = 0.002;   /* the record's law: the model's leaves a misfit */
+	bl_law_paper(&m->fric[0].law, q[0], q[1], q[2], q[3], &e);
+	int rc = direct_v2(m, 0.3, &o, rec);
+	m->fric[0].law = law0;
+	if (!tlib_check(rc == 0, "floor: direct run", "failed"))
+		return;
+	const char *names[1] = { "fd" };
+	bl_signal sig;
+	bl_lsq l;
+	double fd[3], ss[3];
+	long evals[3];
+	for (int k = 0; k < 3; k++) {   /* tight reference, loose, loose with the floor */
+		bl_fit_param par[1] = { { 0.33, 0, 0.6 } };
+		setup(&l, m, names, 1, par, &sig, rec->v);
+		if (k > 0)
+			l.o.rtol = 1e-4, l.o.atol = 1e-10, l.o.sens_loose = 1;
+		int bad;
+		bl_lsq_scale(&l, &bad);
+		bl_lsq_init_sens(&l, 1);
+		if (!tlib_check(bl_lsq_alloc(&l, &e) == 0, "floor: alloc", "%s", e.msg))
+			return;
+		bl_fit_opts fo;
+		bl_fit_opts_default(&fo);
+		fo.jac = bl_lsq_jac_mixed;
+		fo.ftol = k == 2 ? bl_lsq_ftol(&l, 1e-6) : k ? 1e-6 : 1e-10;
+		fo.xtol = k ? 1e-5 : 1e-10;
+		bl_fit_result res;
+		rc = bl_fit_lm(1, par, (int)l.nw, bl_lsq_resid_cached, &l, &fo, &res, &e);
+		tlib_check(rc == 0, "floor: fit", "%s", e.msg);
+		fd[k] = par[0].value, evals[k] = res.evals, ss[k] = res.rms;
+		bl_fit_result_free(&res);
+		bl_lsq_free(&l);
+	}
+	CHECK(bl_lsq_ftol(&l, 1e-6) == 1e-4 && bl_lsq_ftol(&l, 1e-3) == 1e-3, "floor: ftol, not below rtol");
+	printf("# floor: fd %.8g (rms %.6g) in %ld evaluations, without it %.8g (%.6g) in %ld; tight %.8g (%.6g)\n",
+	       fd[2], ss[2], evals[2], fd[1], ss[1], evals[1], fd[0], ss[0]);
+	tlib_check(evals[2] <= evals[1], "floor: no more evaluations than without", "%ld > %ld", evals[2], evals[1]);
+	tlib_check(fabs(fd[2] - fd[0]) < 1e-3 * fd[0], "floor: the fit finds the tight fit's f_d",
+		   "%.8g against %.8g", fd[2], fd[0]);
+	free(rec);
+	bl_model_free(m);
+}
+
 int main(void)
 {
 	for (int i = 0; i < NT; i++)
@@ -262,6 +325,7 @@ int main(void)
 	test_params();
 	test_copy();
 	test_resid_jac();
+	test_noise_floor();
 	test_reduce_check();
 	return tlib_done();
 }

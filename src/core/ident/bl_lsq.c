@@ -195,3 +195,8 @@ int bl_lsq_resid_jac(void *ctx, const double *p, double *r, double *J, bl_err *e
 				J[j * l->nw + i + k * m] = l->dsim[((size_t)k * l->nsig + j) * n + l->i0 + i] / l->scale[j];
 	return 0;
 }
+
+double bl_lsq_ftol(const bl_lsq *l, double ftol)
+{
+	return ftol > l->o.rtol ? ftol : l->o.rtol;
+}

@@ -119,6 +119,13 @@ int bl_lsq_resid_cached(void *l, const double *p, double *r, bl_err *e);
 int bl_lsq_jac_mixed(void *l, const double *p, double *r, double *J, bl_err *e);
 /* sum r^2 at p (a plain run); NAN with e set on failure. */
 double bl_lsq_rss(bl_lsq *l, const double *p, bl_err *e);
+/* The stop test on the relative gain of the RSS for a fit of l: ftol, but
+ * not below the runs' rtol. A run at relative tolerance rtol gives the RSS
+ * only to about rtol: on the rig of identify-demo (reduce=4, rtol 1e-4) the
+ * RSS scatters by 3e-4 of itself about a straight line over steps of 2e-5
+ * in f_d. A smaller gain is the integrator's noise; chasing it cost one
+ * rejected run after another at the end of every fit. */
+double bl_lsq_ftol(const bl_lsq *l, double ftol);
 
 /* The logarithmic sensitivities S_{j,c}(t_i) = p_c dy_j / dp_c over the
  * whole record (ntot samples) into S[(j np + c) ntot + i]: from one run

@@ -129,11 +129,12 @@ int sh_dg_fit(sh_dg *c, int max_runs, bl_fit_result *res, bl_err *e)
 	bl_fit_opts_default(&fo);
 	fo.jac = bl_lsq_jac_mixed;
 	fo.max_evals = max_runs;
-	/* the fits are compared, not reported to 8 digits: stop when a step
-	 * gains less than 1e-6 of the RSS or moves theta by less than 1e-5 */
-	fo.ftol = 1e-6;
-	fo.xtol = 1e-5;
 	bl_lsq *l = &c->l;
+	/* the fits are compared, not reported to 8 digits: stop when a step
+	 * gains less than 1e-6 of the RSS (or than rtol, the runs' own noise:
+	 * bl_lsq_ftol) or moves theta by less than 1e-5 */
+	fo.ftol = bl_lsq_ftol(l, 1e-6);
+	fo.xtol = 1e-5;
 	l->cached = 0;
 	l->rcache = malloc((size_t)l->nsig * l->nw * sizeof *l->rcache);
 	if (!l->rcache)
