@@ -150,6 +150,7 @@ typedef struct {
 				       restart values and the outputs; else NULL */
 	double e0;
 	bl_stats acc;               /* counters of the steppers before the last restart */
+	long steps;                 /* steps taken (for max_steps: no solver query a step) */
 	bl_run_result *res;
 } drv;
 
@@ -408,9 +409,7 @@ static int step_limits(drv *d, double t, long max_steps, bl_err *e)
 {
 	if (check_diverged(d, t, e))
 		return -1;
-	bl_stats now;
-	fill_stats(d, &now);
-	if (now.steps > max_steps) {
+	if (++d->steps > max_steps) {   /* one internal step per step() */
 		bl_fail(e, "more than max_steps = %ld steps", max_steps);
 		fail_text(d, e, t);
 		return -1;
