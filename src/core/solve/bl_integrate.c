@@ -150,6 +150,7 @@ typedef struct {
 				       restart values and the outputs; else NULL */
 	double e0;
 	bl_stats acc;               /* counters of the steppers before the last restart */
+	long steps;                 /* steps taken (for max_steps: no solver query a step) */
 	bl_run_result *res;
 } drv;
 
@@ -185,6 +186,13 @@ static int deliver(drv *d, double t, const double *y, const double *quad)
 	memset(&info, 0, sizeof info);
 	info.n = ode->n;
 	info.index = d->it.k;
+	d->acc.outputs++;
+	if (d->so) {   /* sensitivities: state and s only (bl_run_opts.sens) */
+		info.nsens = d->r.o->sens->np;
+		info.sens = (const double *const *)d->so;
+		d->it.k++;
+		return d->out && d->out(d->ctx, t, y, y + ode->n, &info) ? 1 : 0;
+	}
 	energy_at(d, y, quad, &info.energy);
 	d->res->energy = info.energy;
 	for (int k = 0; k < ode->nc; k++) {
@@ -195,9 +203,6 @@ static int deliver(drv *d, double t, const double *y, const double *quad)
 	info.ncontacts = ode->nc;
 	info.slip = d->slip;
 	info.ftan = d->ftan;
-	info.nsens = d->so ? d->r.o->sens->np : 0;
-	info.sens = (const double *const *)d->so;
-	d->acc.outputs++;
 	fill_stats(d, &info.stats);
 	d->it.k++;
 	if (d->out && d->out(d->ctx, t, y, y + ode->n, &info))
@@ -407,9 +412,7 @@ static int step_limits(drv *d, double t, long max_steps, bl_err *e)
 {
 	if (check_diverged(d, t, e))
 		return -1;
-	bl_stats now;
-	fill_stats(d, &now);
-	if (now.steps > max_steps) {
+	if (++d->steps > max_steps) {   /* one internal step per step() */
 		bl_fail(e, "more than max_steps = %ld steps", max_steps);
 		fail_text(d, e, t);
 		return -1;
