@@ -69,3 +69,24 @@ if [ "$st" = 130 ] && [ "$(head -1 long.dat 2>/dev/null)" = '# t/s v2/m' ] && [ 
 else
 	fail newuser-sigint-script "status $st, $rows rows; $(head -c 300 long.err)"
 fi
+
+# smaller things (issue 15, item 10) and sampling (item 9), each with its message
+cd "$tmp" || exit 1
+nu() {   # NAME EXPECTED-STDERR-TEXT SCRIPT
+	"$bin" -c "$3" >nu.out 2>nu.err
+	if grep -q -- "$2" nu.err; then pass "newuser-$1"; else fail "newuser-$1" "$(head -c 300 nu.err)"; fi
+}
+lin='reference; friction law=none'
+nu duration-blamed "key 'duration': dt = 0.0001 over 1e+300 s gives" "$lin; run duration=1e300"
+nu record-twice "key 'record': 'v2' is listed twice (items 1 and 2)" "$lin; run duration=0.001 quiet=yes record={v2 v2}"
+nu run-replaced '^note: a replaces the earlier result of that name$' "$lin; run name=a duration=0.001 quiet=yes; run name=a duration=0.001 quiet=yes"
+nu size-range "key 'size': got '10x10'; expected WxH in pixels, each 50 ... 10000" "$lin; run duration=0.001 quiet=yes; plot png=x.png size=10x10"
+nu stat-which "stat: which statistic? expected peak, max, min, mean, rms, ptp or tpeak first" "$lin; run duration=0.001 quiet=yes; stat signal=v2"
+nu dt-aliases 'warning: dt = 0.3 s gives 3.33e-06 samples a period of the 1e+06 Hz excitation (fewer than 10): the record aliases it' \
+	"$lin; excite harmonic amplitude=1 frequency=1e6 phase_deg=0; run duration=0.2 dt=0.3 quiet=yes"
+nu few-samples '^warning: dt = 0.3 s over 0.2 s gives 2 samples$' "$lin; run duration=0.2 dt=0.3 quiet=yes"
+nu pulses-missed 'warning: dt = 0.003 s is longer than half the pulse width 0.00566 s' \
+	"$lin; excite pulses amplitude=15 period=0.0076 width=0.00566; run duration=0.01 quiet=yes dt=0.003"
+# and a well-sampled run says nothing
+"$bin" -c "$lin; excite harmonic amplitude=1 frequency=131.65 phase_deg=180; run duration=0.01 quiet=yes" >nu.out 2>nu.err
+if [ ! -s nu.err ]; then pass newuser-quiet-when-fine; else fail newuser-quiet-when-fine "$(head -c 300 nu.err)"; fi

@@ -103,6 +103,8 @@ bl_system *sh_assemble(lfi_interp *in, sh_session *s);
 /* Warnings before run, hbm and frc (sh_bl_warn.c): friction elements
  * without normal force, the inter-blade phase at rest; once per state. */
 void sh_warn_model(sh_session *s, const bl_system *sys);
+/* dt too coarse for the excitation, or too few samples (sh_bl_warn.c). */
+void sh_warn_sampling(const bl_system *sys, double dt, double duration);
 
 /* ---- signals (bl_signal.h; sh_bl_signal.c reports a bad name) ---- */
 /* Parses a signal name against the system; error with the list of kinds. */

@@ -368,7 +368,8 @@ lfi_status sh_cmd_plot(lfi_interp *in, int argc, char **argv, void *client)
 		goto out;
 	int w, h;
 	if (sscanf(p.size, "%dx%d", &w, &h) != 2 || w < PLOT_MIN_PX || h < PLOT_MIN_PX || w > PLOT_MAX_PX || h > PLOT_MAX_PX) {
-		lfi_keys_error(in, k, "size", "got '%s'; expected WxH in pixels, e.g. 1000x600", p.size);
+		lfi_keys_error(in, k, "size", "got '%s'; expected WxH in pixels, each %d ... %d, e.g. 1000x600", p.size,
+			       PLOT_MIN_PX, PLOT_MAX_PX);
 		goto out;
 	}
 	if (p.png && png_writable(in, k, p.png))

@@ -136,13 +136,18 @@ static lfi_status stat_common(lfi_interp *in, sh_session *s, lfi_keys *k, sh_run
 lfi_status sh_cmd_stat(lfi_interp *in, int argc, char **argv, void *client)
 {
 	sh_session *s = sh_app_bl(client);
-	lfi_keys *k = lfi_keys_parse(in, argc, argv, 1, sh_keys_stat, 1, 1);
+	lfi_keys *k = lfi_keys_parse(in, argc, argv, 1, sh_keys_stat, 0, 1);
 	if (!k)
 		return LFI_ERROR;
 	lfi_status st = LFI_ERROR;
 	int which = -1, c;
 	sh_run *r;
 	double v[ST_N];
+	if (lfi_keys_npos(k) == 0) {
+		lfi_error(in, "stat: which statistic? expected peak, max, min, mean, rms, ptp or tpeak first, as in "
+			  "'stat peak signal=v2' (stats gives them all)");
+		goto out;
+	}
 	const char *w = lfi_keys_pos(k, 0);
 	for (int i = 0; i < ST_N; i++)
 		if (strcmp(w, stat_names[i]) == 0)

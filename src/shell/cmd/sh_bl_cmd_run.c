@@ -150,8 +150,10 @@ static lfi_status run_options(lfi_interp *in, lfi_keys *k, bl_run_opts *o, int n
 	}
 	double rows = floor(o->t1 / o->dt_out) + 2, bytes = rows * (nsig + 1) * 8.0;
 	if (bytes > ROWS_MAX_BYTES) {
-		lfi_keys_error(in, k, "dt", "dt = %g over %g s gives %.3g samples of %d columns, %.3g GB: "
-			       "too large (the limit is %.0f GB); raise dt or record fewer signals",
+		/* the key the user gave last of the two is the likelier mistake: duration= unless dt= was given */
+		lfi_keys_error(in, k, lfi_keys_has(k, "dt") ? "dt" : "duration",
+			       "dt = %g over %g s gives %.3g samples of %d columns, %.3g GB: "
+			       "too large (the limit is %.0f GB); shorten duration=, raise dt or record fewer signals",
 			       o->dt_out, o->t1, rows, nsig + 1, bytes / 1e9, ROWS_MAX_BYTES / 1e9);
 		return LFI_ERROR;
 	}
@@ -327,6 +329,7 @@ static lfi_status run_integrate(lfi_interp *in, sh_session *s, lfi_keys *k, cons
 		return LFI_ERROR;
 	}
 	sh_warn_model(s, sys);
+	sh_warn_sampling(sys, o.dt_out, o.t1 - o.t0);
 	const bl_system *run_sys = red ? bl_reduction_system(red) : sys;
 	run_ctx c = { in, run_sys, r, o.t0, o.t1, use_steady ? &st : NULL, 0, isatty(2), wall_now(), 0, NULL };
 	o.interrupt = lfi_interrupt_flag(in);   /* after every step, not only at outputs */

@@ -134,6 +134,7 @@ int sh_put_run(sh_session *s, sh_run *r)
 {
 	for (int k = 0; k < s->nrun; k++)
 		if (strcmp(s->run[k]->name, r->name) == 0) {
+			fprintf(stderr, "note: %s replaces the earlier result of that name\n", r->name);
 			sh_run_free(s->run[k]);
 			memmove(s->run + k, s->run + k + 1, (size_t)(s->nrun - k - 1) * sizeof *s->run);
 			s->run[s->nrun - 1] = r;

@@ -3,6 +3,8 @@
  * run, hbm and frc share the keys record= and reduce= from here. */
 #include "sh_bl.h"
 
+#include <string.h>
+
 #include <stdlib.h>
 
 int sh_signal_parse(lfi_interp *in, const bl_system *sys, const char *name, sh_signal *sig, int argi)
@@ -39,9 +41,16 @@ lfi_status sh_signal_keys(lfi_interp *in, lfi_keys *k, const bl_system *sys, sh_
 		lfi_error(in, "out of memory");
 		goto out;
 	}
-	for (int i = 0; i < n; i++, (*nsig)++)
+	for (int i = 0; i < n; i++, (*nsig)++) {
+		for (int j = 0; j < i; j++)
+			if (strcmp(names[j], names[i]) == 0) {
+				lfi_keys_error(in, k, "record", "'%s' is listed twice (items %d and %d)", names[i], j + 1,
+					       i + 1);
+				goto out;
+			}
 		if (sh_signal_parse(in, sys, names[i], &(*sig)[i], -1))
 			goto out;
+	}
 	st = LFI_OK;
 out:
 	lfi_list_free(names, n);

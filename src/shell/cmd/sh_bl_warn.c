@@ -8,6 +8,7 @@
  * a loop of runs warns once. */
 #include "sh_bl.h"
 
+#include <math.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -61,4 +62,34 @@ void sh_warn_model(sh_session *s, const bl_system *sys)
 	if (msg[0] && strcmp(msg, s->last_warning) != 0)
 		fputs(msg, stderr);
 	snprintf(s->last_warning, sizeof s->last_warning, "%s", msg);
+}
+
+/* Records too coarse to show what they record: dt giving fewer than
+ * SH_WARN_PER_PERIOD samples a period of the fastest harmonic excitation
+ * (or of a pulse width), which then aliases, or fewer than SH_WARN_SAMPLES
+ * samples in all. */
+#define SH_WARN_PER_PERIOD 10
+#define SH_WARN_SAMPLES 5
+void sh_warn_sampling(const bl_system *sys, double dt, double duration)
+{
+	double fmax = 0, tau = INFINITY;
+	for (int k = 0; k < sys->nforces; k++) {
+		const bl_force *f = &sys->forces[k];
+		if (f->kind == BL_FORCE_HARMONIC && f->freq > fmax)
+			fmax = f->freq;
+		if (f->kind == BL_FORCE_PULSES && f->tau > 0 && f->tau < tau)
+			tau = f->tau;
+	}
+	if (fmax > 0 && dt * fmax > 1.0 / SH_WARN_PER_PERIOD)
+		fprintf(stderr, "warning: dt = %g s gives %.3g samples a period of the %g Hz excitation (fewer than %d): "
+			"the record %s; dt <= %.3g s\n", dt, 1 / (dt * fmax), fmax, SH_WARN_PER_PERIOD,
+			dt * fmax > 0.5 ? "aliases it" : "misses its peaks", 1.0 / (SH_WARN_PER_PERIOD * fmax));
+	else if (isfinite(tau) && dt > tau / 2)
+		fprintf(stderr, "warning: dt = %g s is longer than half the pulse width %g s: the record misses "
+			"pulses; dt <= %.3g s\n", dt, tau, tau / SH_WARN_PER_PERIOD);
+	double n = floor(duration / dt) + 1;   /* t0 + k dt, and the end */
+	if ((n - 1) * dt < duration * (1 - 1e-12))
+		n++;
+	if (n < SH_WARN_SAMPLES)
+		fprintf(stderr, "warning: dt = %g s over %g s gives %.0f sample%s\n", dt, duration, n, n == 1 ? "" : "s");
 }
