@@ -4,6 +4,7 @@
 #include "sh_mdoc.h"
 
 #include <errno.h>
+#include <stdio.h>
 #include <string.h>
 
 /* The choices of format=, by index. */
@@ -48,6 +49,24 @@ static lfi_status emit(lfi_interp *in, sh_buf *b, int rc)
 	return LFI_OK;
 }
 
+lfi_status sh_cmd_apropos(lfi_interp *in, int argc, char **argv, void *client)
+{
+	(void)client;
+	if (argc != 2 || !*argv[1]) {
+		lfi_error(in, "wrong # args: should be \"apropos WORD\"");
+		return LFI_ERROR;
+	}
+	sh_buf b = { 0 };
+	int n = sh_help_apropos(in, argv[1], &b);
+	if (n == 0) {
+		sh_buf_free(&b);
+		fprintf(stderr, "apropos: no command mentions '%s'\n", argv[1]);
+		lfi_set_result(in, "");
+		return LFI_OK;
+	}
+	return emit(in, &b, n < 0);
+}
+
 lfi_status sh_cmd_help(lfi_interp *in, int argc, char **argv, void *client)
 {
 	(void)client;
@@ -66,6 +85,10 @@ lfi_status sh_cmd_help(lfi_interp *in, int argc, char **argv, void *client)
 	} else {
 		const char *name = lfi_keys_pos(k, 0);
 		const lfi_cmddef *def = lfi_lookup(in, name);
+		if (!def && format == FORMAT_TEXT && (sh_topic_find(name) || strcmp(name, "language") == 0)) {
+			lfi_keys_free(k);
+			return emit(in, &b, sh_help_topic(in, name, &b));
+		}
 		if (!def) {
 			lfi_status st = unknown_command(in, argc, argv, name);
 			lfi_keys_free(k);

@@ -16,14 +16,24 @@
 
 const lfi_cmddef sh_command_table[] = {
 	{ "help", sh_cmd_help, NULL, NULL,
-	  "help ?COMMAND? ?format=text|mdoc?",
-	  "Without COMMAND, lists every command with its synopsis. With COMMAND, "
-	  "prints its synopsis and its description. An unknown COMMAND is an error "
-	  "that suggests the closest command names.\n\n"
+	  "help ?COMMAND|TOPIC? ?format=text|mdoc?",
+	  "Without COMMAND, lists every command with its synopsis, by topic: model, "
+	  "excitation, analysis, steady, results, data, identification, shell, and the "
+	  "command language's built-ins (language). help TOPIC lists one of them. With "
+	  "COMMAND, prints its synopsis, its description and its keys. An unknown "
+	  "COMMAND is an error that suggests the closest command names; apropos WORD "
+	  "finds the commands whose help mentions a word.\n\n"
 	  "format=mdoc gives the same text as mdoc source, as used to build the "
 	  "COMMANDS section of bladesh(7); the default is format=text. The text "
 	  "is printed to standard output and the result is empty.",
 	  sh_keys_help },
+	{ "apropos", sh_cmd_apropos, NULL, NULL,
+	  "apropos WORD",
+	  "Lists the commands whose name, synopsis, help or keys mention WORD (in any "
+	  "case), as help lists them; none is a note on standard error, not an error.\n\n"
+	  "  apropos hysteresis\n"
+	  "  apropos normal",
+	  NULL },
 	{ "exit", sh_cmd_exit, NULL, NULL,
 	  "exit ?CODE?",
 	  "Leaves bladesh at once with exit status CODE, an integer from 0 to 255 "

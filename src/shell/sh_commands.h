@@ -31,6 +31,7 @@ extern const lfi_cmddef sh_command_table[];
 
 /* Handlers of the shell's own commands. */
 lfi_status sh_cmd_help(lfi_interp *in, int argc, char **argv, void *client);
+lfi_status sh_cmd_apropos(lfi_interp *in, int argc, char **argv, void *client);
 lfi_status sh_cmd_exit(lfi_interp *in, int argc, char **argv, void *client);
 lfi_status sh_cmd_version(lfi_interp *in, int argc, char **argv, void *client);
 lfi_status sh_cmd_write(lfi_interp *in, int argc, char **argv, void *client);

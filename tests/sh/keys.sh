@@ -17,7 +17,7 @@ help_keys() {
 }
 
 "$bin" -c help >"$tmp/list" 2>/dev/null
-awk '/^[^ ]/ { print $1 }' "$tmp/list" >"$tmp/names"
+awk '/^  [^ ]/ { print $1 }' "$tmp/list" >"$tmp/names"
 n=0
 bad=""
 while IFS= read -r cmd; do

@@ -39,7 +39,7 @@ fi
 
 # Every command of `help` has a .Ss in bladesh.7.
 "$bin" -c help >"$tmp/list" 2>"$tmp/list.err" || fail man-help-list "help failed: $(oneline <"$tmp/list.err")"
-awk '/^[^ ]/ { print $1 }' "$tmp/list" >"$tmp/names"
+awk '/^  [^ ]/ { print $1 }' "$tmp/list" >"$tmp/names"
 missing=""
 while IFS= read -r cmd; do
 	grep -qxF ".Ss \\&$cmd" man/bladesh.7 || missing="$missing $cmd"

@@ -90,3 +90,26 @@ nu pulses-missed 'warning: dt = 0.003 s is longer than half the pulse width 0.00
 # and a well-sampled run says nothing
 "$bin" -c "$lin; excite harmonic amplitude=1 frequency=131.65 phase_deg=180; run duration=0.01 quiet=yes" >nu.out 2>nu.err
 if [ ! -s nu.err ]; then pass newuser-quiet-when-fine; else fail newuser-quiet-when-fine "$(head -c 300 nu.err)"; fi
+
+# help by topic, apropos (item 7): every bladesh command has a topic, so the
+# language group holds the interpreter's built-ins only
+"$bin" -c 'help' >help.out 2>help.err
+lang=$("$bin" -c 'help language' | awk '/^  [^ ]/ { print $1 }' | tr '\n' ' ')
+builtins='append break catch concat continue echo error eval expr for foreach format global if incr info join lappend lindex list llength lrange lreverse lsearch lset lsort proc puts range return set split string subst unset uplevel upvar while '
+if [ "$lang" = "$builtins" ] && [ "$(grep -c '(help [a-z]*):$' help.out)" = 9 ]; then
+	pass newuser-help-topics
+else
+	fail newuser-help-topics "language: $lang; groups $(grep -c '(help [a-z]*):$' help.out)"
+fi
+steady=$("$bin" -c 'help steady' | awk '/^  [^ ]/ { print $1 }' | tr '\n' ' ')
+[ "$steady" = 'frc hbm ' ] && pass newuser-help-steady || fail newuser-help-steady "$steady"
+"$bin" -c 'apropos hysteresis' >ap.out 2>ap.err
+if [ "$(awk '/^  [^ ]/ { print $1 }' ap.out)" = plot ]; then pass newuser-apropos; else fail newuser-apropos "$(cat ap.out ap.err)"; fi
+"$bin" -c 'apropos zzqqxx' >ap.out 2>ap.err
+if [ $? = 0 ] && [ ! -s ap.out ] && grep -q "^apropos: no command mentions 'zzqqxx'$" ap.err; then pass newuser-apropos-none; else fail newuser-apropos-none "$(cat ap.err)"; fi
+
+# x-y plots (item 2): the friction characteristic, ftB1 against slipB1
+"$bin" -c "reference; speed rpm=263.3; excite harmonic amplitude=15 frequency=131.65; run duration=0.01 quiet=yes record={slipB1 ftB1}
+plot x=slipB1 signals=ftB1 script=xy.gp png=xy.png" >/dev/null 2>xy.err
+if grep -q '^set xlabel "slipB1 (m/s)"$' xy.gp && grep -q '^plot \$run0 using 1:2 with lines' xy.gp; then pass newuser-plot-xy; else fail newuser-plot-xy "$(grep -e xlabel -e '^plot' xy.gp) $(head -c 200 xy.err)"; fi
+nu plot-x-unknown "key 'x': run run1 did not record 'v9'" "$lin; run duration=0.001 quiet=yes; plot x=v9 signals=v2"

@@ -270,14 +270,25 @@ static void test_listing(lfi_interp *in)
 {
 	sh_buf b = { 0 };
 	CHECK(sh_help_list(in, &b) == 0 && b.data, "list-ok");
-	int longest = 0, names = 0, cont_ok = 1, sorted = 1;
+	/* groups: a title line "... (help TOPIC):", then names indented by
+	   SH_LIST_INDENT, sorted within the group, continuations deeper */
+	int longest = 0, names = 0, cont_ok = 1, sorted = 1, groups = 0;
 	const char *prev = NULL;
 	for (char *line = b.data; line && *line;) {
 		char *nl = strchr(line, '\n');
 		int n = nl ? (int)(nl - line) : (int)strlen(line);
 		if (n > longest)
 			longest = n;
+		if (n == 0) {
+			line = nl ? nl + 1 : NULL;
+			continue;
+		}
 		if (*line != ' ') {
+			groups += n > 2 && strncmp(line + n - 2, "):", 2) == 0 && strstr(line, "(help ") != NULL;
+			prev = NULL;
+		} else if (line[SH_LIST_INDENT] != ' ') {
+			line += SH_LIST_INDENT;
+			n -= SH_LIST_INDENT;
 			names++;
 			size_t a = prev ? strcspn(prev, " \n") : 0, c = strcspn(line, " \n");
 			int cmp = prev ? strncmp(prev, line, a < c ? a : c) : -1;
@@ -292,8 +303,9 @@ static void test_listing(lfi_interp *in)
 	CHECK(sorted, "list-sorted");
 	tlib_check(longest <= SH_HELP_WIDTH, "list-wrapped", "longest line %d", longest);
 	CHECK(cont_ok, "list-continuations-indented");
-	CHECK(names >= 5 && strstr(b.data, "\nwrite ") && strstr(b.data, "\nhelp "),
+	CHECK(names >= 5 && strstr(b.data, "\n  write ") && strstr(b.data, "\n  help "),
 	      "list-has-names");
+	CHECK(groups >= 2, "list-grouped-by-topic");
 	sh_buf_free(&b);
 }
 

@@ -20,10 +20,13 @@
 /* The sizes a PNG picture may have (size=WxH), pixels. */
 #define PLOT_MIN_PX 50
 #define PLOT_MAX_PX 10000
+/* Runs one plot overlays. */
+#define SH_PLOT_MAX_RUNS 64
 
 const lfi_keyspec sh_keys_plot[] = {
 	{ "run", LFI_KEY_STRING, 0, NULL, "run name, or a list of runs to overlay (default the latest)" },
 	{ "signals", LFI_KEY_STRING, 0, NULL, "list of recorded signals (default the first)" },
+	{ "x", LFI_KEY_STRING, 0, NULL, "a recorded signal as the abscissa instead of time: x-y plots, such as ftB1 against slipB1" },
 	{ "from", LFI_KEY_DOUBLE, 0, NULL, "start of the window, s" },
 	{ "to", LFI_KEY_DOUBLE, 0, NULL, "end of the window, s" },
 	{ "png", LFI_KEY_STRING, 0, NULL, "write a PNG picture to this file instead of a window" },
@@ -39,6 +42,8 @@ typedef struct plot_spec {
 	int nsig;
 	char **sig;         /* signal names */
 	int *col;           /* nruns x nsig column of each */
+	const char *x;      /* x=: the abscissa's signal, or NULL (time) */
+	int xcol[SH_PLOT_MAX_RUNS]; /* its column in each run */
 	double from, to;
 	const char *png, *title, *size;
 } plot_spec;
@@ -101,7 +106,7 @@ static void gp_data(FILE *fp, const plot_spec *p, int r)
 		if (row[0] < p->from || row[0] > p->to)
 			continue;
 		int un = unstable_row(run, sc, i), near = un || unstable_row(run, sc, i - 1) || unstable_row(run, sc, i + 1);
-		fprintf(fp, "%.10g", row[0]);
+		fprintf(fp, "%.10g", p->x ? row[1 + p->xcol[r]] : row[0]);
 		for (int c = 0; c < p->nsig; c++) {
 			double y = row[1 + p->col[r * p->nsig + c]];
 			if (sc < 0)
@@ -141,8 +146,8 @@ static void gp_script(FILE *fp, const plot_spec *p, const char *terminal, const 
 	}
 	fprintf(fp, "set title ");
 	gp_string(fp, p->title);
-	fprintf(fp, "\nset xlabel \"%s (%s)\"\nset grid\nset key outside bottom center horizontal\n", sh_run_xname(r0),
-		sh_run_xunit(r0));
+	fprintf(fp, "\nset xlabel \"%s (%s)\"\nset grid\nset key outside bottom center horizontal\n",
+		p->x ? p->x : sh_run_xname(r0), p->x ? r0->sig[p->xcol[0]].unit : sh_run_xunit(r0));
 	for (int c = 0; c < p->nsig; c++) {
 		const char *u = r0->sig[p->col[c]].unit;
 		if (strcmp(u, u0) != 0 && !u1)
@@ -213,6 +218,10 @@ static lfi_status plot_runs(lfi_interp *in, sh_session *s, lfi_keys *k, plot_spe
 		}
 	p->nruns = n;
 	lfi_list_free(names, n);
+	if (n > SH_PLOT_MAX_RUNS) {
+		lfi_keys_error(in, k, "run", "%d runs: at most %d in one plot", n, SH_PLOT_MAX_RUNS);
+		return LFI_ERROR;
+	}
 	for (int i = 1; i < n; i++)
 		if (strcmp(sh_run_xname(p->runs[i]), sh_run_xname(p->runs[0])) != 0) {
 			lfi_keys_error(in, k, "run", "runs %s and %s have different first columns (%s, %s): they "
@@ -224,6 +233,24 @@ static lfi_status plot_runs(lfi_interp *in, sh_session *s, lfi_keys *k, plot_spe
 oom:
 	lfi_error(in, "out of memory");
 	return LFI_ERROR;
+}
+
+/* x=: the column of the abscissa's signal in every run */
+static lfi_status plot_x(lfi_interp *in, lfi_keys *k, plot_spec *p)
+{
+	if (lfi_keys_string(in, k, "x", NULL, &p->x) || !p->x)
+		return p->x ? LFI_ERROR : LFI_OK;
+	for (int r = 0; r < p->nruns; r++) {
+		p->xcol[r] = -1;
+		for (int i = 0; i < p->runs[r]->nsig; i++)
+			if (strcmp(p->runs[r]->sig[i].name, p->x) == 0)
+				p->xcol[r] = i;
+		if (p->xcol[r] < 0) {
+			lfi_keys_error(in, k, "x", "run %s did not record '%s'", p->runs[r]->name, p->x);
+			return LFI_ERROR;
+		}
+	}
+	return LFI_OK;
 }
 
 static lfi_status plot_signals(lfi_interp *in, lfi_keys *k, plot_spec *p)
@@ -258,7 +285,7 @@ static lfi_status plot_signals(lfi_interp *in, lfi_keys *k, plot_spec *p)
 			}
 			p->col[r * p->nsig + c] = j;
 		}
-	return LFI_OK;
+	return plot_x(in, k, p);
 }
 
 /* Writes the script (atomically) to path. */

@@ -217,14 +217,19 @@ const lfi_cmddef sh_bl_commands[] = {
 	  "Prints every statistic of stat as name: value lines, such as peak_v2_m: 0.0012.",
 	  sh_keys_stat },
 	{ "plot", sh_cmd_plot, NULL, NULL,
-	  "plot ?run=NAMES? ?signals=LIST? ?from=S? ?to=S? ?png=PATH? ?size=WxH? ?title=TEXT? ?script=PATH?",
-	  "Plots recorded signals against time with gnuplot: in a window when there is a display, as "
+	  "plot ?run=NAMES? ?signals=LIST? ?x=SIGNAL? ?from=S? ?to=S? ?png=PATH? ?size=WxH? ?title=TEXT? ?script=PATH?",
+	  "Plots recorded signals against time (or, with x=, against another recorded signal) with gnuplot: in a window when there is a display, as "
 	  "text on standard error at a terminal without one, or into a PNG picture with png= "
 	  "(written under a temporary name and renamed when complete). Several runs overlay. "
 	  "Signals with another unit than the first use the right axis. script= also keeps the "
 	  "gnuplot script, which holds its data. Without gnuplot, plot says so and writes that "
-	  "script (to bladesh-plot.gp unless script= names a file).\n\n"
-	  "  plot run={d2 d50} signals=v2 from=0.9 png=v2.png",
+	  "script (to bladesh-plot.gp unless script= names a file). x=slipB1 signals=ftB1 draws "
+	  "the friction characteristic of contact B (force against slip velocity); the force "
+	  "against a displacement, x=v2 signals=ftB1, is the hysteresis loop whose area is the "
+	  "energy dissipated per cycle. An frc curve is drawn against its parameter (f/Hz, "
+	  "pull/N, ...), unstable points dashed.\n\n"
+	  "  plot run={d2 d50} signals=v2 from=0.9 png=v2.png\n"
+	  "  plot x=slipB1 signals=ftB1 from=0.9",
 	  sh_keys_plot },
 	{ "runs", sh_cmd_runs, NULL, NULL, "runs",
 	  "Lists the recorded runs: name, method, status, end time, samples, steps, wall time and "
