@@ -113,3 +113,16 @@ if [ $? = 0 ] && [ ! -s ap.out ] && grep -q "^apropos: no command mentions 'zzqq
 plot x=slipB1 signals=ftB1 script=xy.gp png=xy.png" >/dev/null 2>xy.err
 if grep -q '^set xlabel "slipB1 (m/s)"$' xy.gp && grep -q '^plot \$run0 using 1:2 with lines' xy.gp; then pass newuser-plot-xy; else fail newuser-plot-xy "$(grep -e xlabel -e '^plot' xy.gp) $(head -c 200 xy.err)"; fi
 nu plot-x-unknown "key 'x': run run1 did not record 'v9'" "$lin; run duration=0.001 quiet=yes; plot x=v9 signals=v2"
+
+# modes label a mode by where its kinetic energy is (item 3): the couple's
+# mode 1 at rest (96.08 Hz) is the friction element on its springs, and with
+# m_e = 0.005 kg it moves to about 145 Hz, still the element's
+"$bin" -c 'reference; modes count=3' >m1.out 2>/dev/null
+"$bin" -c 'reference; friction-element mass=0.005; modes count=3' >m2.out 2>/dev/null
+if awk '$1 == 1 && $4 == "element" && $2 > 96 && $2 < 96.2 { ok = 1 } END { exit !ok }' m1.out &&
+	awk '$4 == "element" && $2 > 144 && $2 < 146 { ok = 1 } END { exit !ok }' m2.out &&
+	awk '$1 == 2 && $4 == "bending" { ok = 1 } END { exit !ok }' m1.out; then
+	pass newuser-modes-element-label
+else
+	fail newuser-modes-element-label "$(cat m1.out m2.out | tr '\n' '|')"
+fi

@@ -175,14 +175,19 @@ int bl_model_check_params(const bl_model *m, bl_err *e);
 bl_system *bl_assemble(const bl_model *m, bl_err *e);
 
 /* ---- modal analysis (friction off: contacts ignored, springs k_e kept) ---- */
-typedef enum { BL_MODE_BENDING, BL_MODE_TORSION } bl_mode_type;
+/* A mode is labelled by where its kinetic energy is: ELEMENT if more than
+ * half is in the friction elements' v_e (the element moving on its springs
+ * k_e), else BENDING if more than half of it is in v, psi, else TORSION. */
+typedef enum { BL_MODE_BENDING, BL_MODE_TORSION, BL_MODE_ELEMENT } bl_mode_type;
+/* "bending", "torsion", "element" */
+const char *bl_mode_type_name(bl_mode_type t);
 typedef struct bl_modes {
 	int n;              /* modes computed */
 	int64_t ndof;
 	double *freq_hz;    /* n, ascending */
 	double *damping;    /* n, modal damping ratio (0 if undamped analysis) */
 	double *shapes;     /* ndof x n, column-major, mass-normalized (real part if gyroscopic) */
-	bl_mode_type *type; /* bending if the v, psi share of kinetic energy > 1/2 */
+	bl_mode_type *type; /* by the kinetic energy: bl_mode_type */
 	double *bend_share; /* that share */
 } bl_modes;
 

@@ -56,6 +56,25 @@ static int is_bending(const bl_system *s, int64_t d)
 	return 1;
 }
 
+/* The same share of the friction elements' dofs v_e. */
+double bl_element_share(const bl_system *s, const double *Mx, const double *x)
+{
+	double tot = 0.0, el = 0.0;
+	for (int64_t d = 0; d < s->n; d++)
+		tot += x[d] * Mx[d];
+	for (int k = 0; k < s->nelements; k++) {
+		int64_t d = s->element_dof[k];
+		if (d >= 0 && d < s->n)
+			el += x[d] * Mx[d];
+	}
+	return tot > 0 ? el / tot : 0.0;
+}
+
+const char *bl_mode_type_name(bl_mode_type t)
+{
+	return t == BL_MODE_ELEMENT ? "element" : t == BL_MODE_TORSION ? "torsion" : "bending";
+}
+
 /* share = sum_{d bending} x_d (M x)_d / x^T M x; M has no bending-torsion
  * coupling, so the sum splits the kinetic energy exactly. */
 double bl_bend_share(const bl_system *s, const double *Mx, const double *x)

@@ -96,9 +96,10 @@ static int classify(const bl_system *s, bl_modes *md, int k, const double comple
 		ei += xi[i] * mi[i];
 	}
 	double share = mm > 0 ? (sr * er + si * ei) / mm : 0.0;
+	double el = mm > 0 ? (bl_element_share(s, mr, xr) * er + bl_element_share(s, mi, xi) * ei) / mm : 0.0;
 	double om = 2 * M_PI * fabs(md->freq_hz[k]);
 	md->bend_share[k] = share;
-	md->type[k] = share > 0.5 ? BL_MODE_BENDING : BL_MODE_TORSION;
+	md->type[k] = el > 0.5 ? BL_MODE_ELEMENT : share > 0.5 ? BL_MODE_BENDING : BL_MODE_TORSION;
 	md->damping[k] = (om > 0 && mm > 0) ? bb / (2 * om * mm) : 0.0;
 	free(buf);
 	return 0;

@@ -89,6 +89,8 @@ int bl_dense_check(int64_t n, const char *what, bl_err *e);
 /* Share of the kinetic energy x^T M x carried by the bending dofs (dof %3 in
  * {0,1} of each blade, and the friction elements' v_e). */
 double bl_bend_share(const bl_system *s, const double *Mx, const double *x);
+/* The share of the kinetic energy in the friction elements' v_e. */
+double bl_element_share(const bl_system *s, const double *Mx, const double *x);
 
 /* ---- gyroscopic modes (bl_gyro.c, bl_modal.c) ---- */
 /* The lowest nm modes of M q'' + G q' + K q = 0 by the Hermitian form

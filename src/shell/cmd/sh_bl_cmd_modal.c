@@ -140,7 +140,7 @@ static void modes_print(lfi_interp *in, FILE *fp, const bl_modes *md, double rpm
 	for (int i = 0; i < md->n; i++)
 		fprintf(fp, "%d %s %s %s %s %g\n", i + 1, lfi_format_double(in, md->freq_hz[i], f),
 		       lfi_format_double(in, md->damping[i], z),
-		       md->type[i] == BL_MODE_BENDING ? "bending" : "torsion",
+		       bl_mode_type_name(md->type[i]),
 		       lfi_format_double(in, md->bend_share[i], b), rpm);
 }
 
@@ -170,7 +170,7 @@ static lfi_status modes_result(lfi_interp *in, const bl_modes *md)
 		goto oom;
 	for (int i = 0; i < md->n; i++) {
 		snprintf(buf, sizeof buf, "%s %s", lfi_format_double(in, md->freq_hz[i], num),
-			 md->type[i] == BL_MODE_BENDING ? "bending" : "torsion");
+			 bl_mode_type_name(md->type[i]));
 		if (!(w[i] = strdup(buf))) {
 			lfi_list_free(w, i);
 			goto oom;

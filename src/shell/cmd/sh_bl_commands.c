@@ -148,8 +148,10 @@ const lfi_cmddef sh_bl_commands[] = {
 	  NULL },
 	{ "modes", sh_cmd_modes, NULL, NULL, "modes ?count=N? ?scope=blade|assembly? ?gyroscopic=BOOL? ?rpm=N? ?out=-|none|PATH? ?shapes=PATH?",
 	  "Modal analysis with friction off (the springs k_e stay): writes a table of the lowest count "
-	  "modes (default 6) with frequency, modal damping ratio, type (bending or torsion, from the "
-	  "share of the kinetic energy in v and psi) and that share, to standard output (default), "
+	  "modes (default 6) with frequency, modal damping ratio, type (where the kinetic energy is: "
+	  "element when more than half is in the friction elements' v_e, the element moving on its "
+	  "springs; else bending when more than half is in v and psi, else torsion) and the bending "
+	  "share, to standard output (default), "
 	  "to a file, or nowhere with out=none, and returns a list of {frequency type} pairs, "
 	  "frequencies in Hz. scope=blade analyses blade 1 alone. At speed the gyroscopic coupling is "
 	  "included unless gyroscopic=no. rpm= analyses at another speed than the model's. A mode that "
