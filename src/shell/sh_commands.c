@@ -87,6 +87,7 @@ int sh_register_commands(lfi_interp *in)
 	int rc = 0;
 	for (size_t i = 0; sh_tables[i] && rc == 0; i++)
 		rc = sh_app_register(in, app, sh_tables[i]);
+	sh_app_complete_init(app);
 	sh_app_release(app);   /* the commands hold it now */
 	return rc;
 }

@@ -52,8 +52,8 @@ static void add_name(const lfi_cmddef *def, void *ctx)
 static const char *command_start(const char *before, const char *end)
 {
 	const char *p = end;
-	while (p > before && !strchr(";\n[{", p[-1]))
-		p--;
+	while (p > before && (!strchr(";\n[{", p[-1]) || (p[-1] == '{' && p - 1 > before && p[-2] == '=')))
+		p--;   /* a {list} after key= is a value, not a body */
 	return p;
 }
 
@@ -84,6 +84,107 @@ static int key_given(const char *key, const char *p, const char *end)
 	return 0;
 }
 
+static sh_complete_value_fn value_fn;
+static void *value_ctx;
+
+void sh_complete_set_values(sh_complete_value_fn fn, void *ctx)
+{
+	value_fn = fn;
+	value_ctx = ctx;
+}
+
+/* The key whose value the cursor is in: "key=" just before it, or
+ * "key={a b " (an open list); its name into key ("" if none). */
+static void value_key(const char *start, const char *end, char *key, size_t n)
+{
+	const char *p = end;
+	key[0] = '\0';
+	if (p > start && p[-1] != '=') {   /* inside an open list? */
+		while (p > start && p[-1] != '{' && p[-1] != '}' && p[-1] != '=')
+			p--;
+		if (p - 1 <= start || p[-1] != '{' || p[-2] != '=')
+			return;
+		p--;
+	}
+	const char *q = p - 1;   /* at '=' */
+	const char *k = q;
+	while (k > start && k[-1] != ' ' && k[-1] != '\t')
+		k--;
+	if (q > k && (size_t)(q - k) < n) {
+		memcpy(key, k, (size_t)(q - k));
+		key[q - k] = '\0';
+	}
+}
+
+static void add_value(void *ctx, const char *s)
+{
+	name_ctx *nc = ctx;
+	if (strncmp(s, nc->prefix, strlen(nc->prefix)) == 0)
+		push(nc->c, s, strlen(s), "");
+}
+
+/* The words of a '|' list (an enum's choices) that start with prefix. */
+static void add_choices(name_ctx *nc, const char *list)
+{
+	while (list && *list) {
+		size_t n = strcspn(list, "|");
+		char w[64];
+		if (n < sizeof w) {
+			memcpy(w, list, n);
+			w[n] = '\0';
+			add_value(nc, w);
+		}
+		list += n + (list[n] == '|');
+	}
+}
+
+/* The first positional word's alternatives in the synopsis: "stat
+ * peak|max|..." and "excite harmonic ... | excite pulses ..." give the
+ * lower-case words after the command name. */
+static void add_subcommands(name_ctx *nc, const lfi_cmddef *def)
+{
+	size_t n = strlen(def->name);
+	for (const char *s = def->synopsis; s && (s = strstr(s, def->name)); s += n) {
+		if ((s != def->synopsis && s[-1] != ' ') || s[n] != ' ')
+			continue;
+		const char *w = s + n + 1;
+		size_t len = strspn(w, "abcdefghijklmnopqrstuvwxyz-|");
+		if (len == 0 || (w[len] != ' ' && w[len] != '\0'))
+			continue;
+		char buf[160];
+		if (len < sizeof buf) {
+			memcpy(buf, w, len);
+			buf[len] = '\0';
+			add_choices(nc, buf);
+		}
+	}
+}
+
+/* The values of key of command def: its enum's choices, yes/no, or the
+ * host's (signal, run and record names). */
+static void add_key_values(lfi_interp *in, name_ctx *nc, const lfi_cmddef *def, const char *key)
+{
+	for (const lfi_keyspec *k = def->keys; k && k->name; k++) {
+		if (strcmp(k->name, key) != 0)
+			continue;
+		if (k->type == LFI_KEY_ENUM)
+			add_choices(nc, k->choices);
+		else if (k->type == LFI_KEY_BOOL)
+			add_choices(nc, "yes|no");
+		else if (value_fn)
+			value_fn(in, def->name, key, add_value, nc, value_ctx);
+		return;
+	}
+}
+
+/* Does [p, end) hold a word already (a positional or key=value)? */
+static int has_word(const char *p, const char *end)
+{
+	while (p < end && (*p == ' ' || *p == '\t'))
+		p++;
+	return p < end;
+}
+
 char **sh_complete_candidates(lfi_interp *in, const char *before, const char *word,
 			      sh_complete_kind *kind)
 {
@@ -103,11 +204,24 @@ char **sh_complete_candidates(lfi_interp *in, const char *before, const char *wo
 	if (*cmd == '\0') {
 		name_ctx nc = { &c, word };
 		lfi_foreach_command(in, add_name, &nc);
-	} else if (end > before && end[-1] != '=') {
+	} else {
 		const lfi_cmddef *def = lfi_lookup(in, cmd);
-		for (const lfi_keyspec *k = def ? def->keys : NULL; k && k->name; k++)
-			if (strncmp(k->name, word, strlen(word)) == 0 && !key_given(k->name, after, end))
-				push(&c, k->name, strlen(k->name), "=");
+		char key[64];
+		name_ctx nc = { &c, word };
+		value_key(start, end, key, sizeof key);
+		if (def && key[0]) {
+			add_key_values(in, &nc, def, key);
+			*kind = SH_COMPLETE_VALUE;
+		} else if (def && !has_word(after, end) && strcmp(def->name, "help") == 0) {
+			lfi_foreach_command(in, add_name, &nc);   /* help COMMAND */
+			*kind = SH_COMPLETE_VALUE;
+		} else if (def) {
+			if (!has_word(after, end))
+				add_subcommands(&nc, def);
+			for (const lfi_keyspec *k = def->keys; k && k->name; k++)
+				if (strncmp(k->name, word, strlen(word)) == 0 && !key_given(k->name, after, end))
+					push(&c, k->name, strlen(k->name), "=");
+		}
 	}
 	free(cmd);
 	if (c.failed) {

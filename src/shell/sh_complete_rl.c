@@ -46,7 +46,7 @@ static char **attempt(const char *text, int start, int end)
 	free(before);
 	if (cur_cands && cur_cands[0]) {
 		/* a key ends in '=' and wants its value right after it */
-		rl_completion_append_character = kind == SH_COMPLETE_ARG ? '\0' : ' ';
+		rl_completion_append_character = kind == SH_COMPLETE_ARG && strchr(cur_cands[0], '=') ? '\0' : ' ';
 		rl_attempted_completion_over = 1;
 		return rl_completion_matches(text, generate);
 	}

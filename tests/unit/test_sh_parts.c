@@ -239,6 +239,28 @@ static void test_completion(lfi_interp *in)
 	v = sh_complete_candidates(in, "nosuchcmd ", "", &kind);
 	CHECK(v && count(v) == 0 && kind == SH_COMPLETE_ARG, "complete-unknown-command");
 	sh_complete_free(v);
+	/* values: an enum's choices, booleans, subcommands, help's commands,
+	   signal names of the model inside a list */
+	v = sh_complete_candidates(in, "friction law=pa", "pa", &kind);
+	CHECK(v && count(v) == 1 && has(v, "paper") && kind == SH_COMPLETE_VALUE, "complete-enum-value");
+	sh_complete_free(v);
+	v = sh_complete_candidates(in, "run events=", "", &kind);
+	CHECK(v && count(v) == 2 && has(v, "yes") && has(v, "no"), "complete-bool-value");
+	sh_complete_free(v);
+	v = sh_complete_candidates(in, "excite ", "", &kind);
+	CHECK(has(v, "harmonic") && has(v, "pulses") && has(v, "table") && has(v, "base"), "complete-subcommand");
+	sh_complete_free(v);
+	v = sh_complete_candidates(in, "stat p", "p", &kind);
+	CHECK(v && count(v) == 2 && has(v, "peak") && has(v, "ptp"), "complete-statistic");
+	sh_complete_free(v);
+	v = sh_complete_candidates(in, "help fri", "fri", &kind);
+	CHECK(v && count(v) == 2 && has(v, "friction") && has(v, "friction-element"), "complete-help-command");
+	sh_complete_free(v);
+	lfi_eval(in, "reference", 9, "test", 1);
+	v = sh_complete_candidates(in, "run record={v2 sl", "sl", &kind);
+	CHECK(v && count(v) == 2 && has(v, "slipA1") && has(v, "slipB1") && kind == SH_COMPLETE_VALUE,
+	      "complete-signal-in-list");
+	sh_complete_free(v);
 }
 
 static void test_suggest(lfi_interp *in)

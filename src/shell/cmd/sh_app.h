@@ -31,6 +31,8 @@ void sh_app_release(void *app);
  * with app as its client; each holds a reference. 0, or -1 if the
  * interpreter refused one (out of memory). */
 int sh_app_register(lfi_interp *in, sh_app *app, const lfi_cmddef *table);
+/* Tab completion's values for bladesh's keys (sh_app_complete.c). */
+void sh_app_complete_init(sh_app *app);
 
 /* The parts of the app, from a handler's client pointer. */
 static inline sh_session *sh_app_bl(void *client) { return ((sh_app *)client)->bl; }
