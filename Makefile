@@ -151,6 +151,7 @@ install: bladesh
 	cp bladesh $(DESTDIR)$(PREFIX)/bin/bladesh
 	cp man/bladesh.1 $(DESTDIR)$(PREFIX)/share/man/man1/bladesh.1
 	cp man/bladesh.7 $(DESTDIR)$(PREFIX)/share/man/man7/bladesh.7
+	cp man/bladesh-model.7 $(DESTDIR)$(PREFIX)/share/man/man7/bladesh-model.7
 
 clean:
 	rm -rf $(B) bladesh

@@ -19,7 +19,7 @@ else
 fi
 if make -s install DESTDIR="$tmp/root" PREFIX=/opt/bl >"$tmp/out" 2>&1 &&
 	[ -x "$tmp/root/opt/bl/bin/bladesh" ] && [ -f "$tmp/root/opt/bl/share/man/man1/bladesh.1" ] &&
-	[ -f "$tmp/root/opt/bl/share/man/man7/bladesh.7" ]; then
+	[ -f "$tmp/root/opt/bl/share/man/man7/bladesh.7" ] && [ -f "$tmp/root/opt/bl/share/man/man7/bladesh-model.7" ]; then
 	pass install-destdir
 else
 	fail install-destdir "$(tail -n 3 "$tmp/out" | tr '\n' '|')"

@@ -1,5 +1,6 @@
 #!/bin/sh
-# tests/sh/man.sh: the manual pages. Both pass mandoc's lint; bladesh.7 is
+# tests/sh/man.sh: the manual pages. All three (bladesh.1, bladesh.7 and
+# bladesh-model.7, the model) pass mandoc's lint; bladesh.7 is
 # what man/gen.sh makes from the current help texts (no drift); every
 # command that `help` lists has its section; and for every command the text
 # of its section, as mandoc renders it, is the text `help CMD` prints (after
@@ -13,7 +14,7 @@ pass() { echo "PASS $1"; }
 fail() { echo "FAIL $1: $2"; }
 oneline() { tr '\n' '|' | cut -c1-400; }
 
-for page in man/bladesh.1 man/bladesh.7; do
+for page in man/bladesh.1 man/bladesh.7 man/bladesh-model.7; do
 	name=man-lint-${page##*.}
 	if [ ! -f "$page" ]; then
 		fail "$name" "$page is missing"

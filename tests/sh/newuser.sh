@@ -126,3 +126,16 @@ if awk '$1 == 1 && $4 == "element" && $2 > 96 && $2 < 96.2 { ok = 1 } END { exit
 else
 	fail newuser-modes-element-label "$(cat m1.out m2.out | tr '\n' '|')"
 fi
+
+# the model's own manual (item 4): it renders, and covers the model
+page=$(dirname "$bin")/man/bladesh-model.7
+missing=""
+if mandoc -Tascii "$page" 2>/dev/null | sed 's/.\x08//g' >model.txt && [ -s model.txt ]; then
+	for w in 'BEAM ELEMENT' 'SHROUD' 'DAMPING' 'FRICTION ELEMENT' 'FRICTION LAWS' 'EXCITATION' \
+		'REFERENCE PARAMETER SET' 'DEPARTURES FROM THE PRINTED PAPER' 'N_A = F_C cos(beta + delta) / sin(beta)' 'm_s = 0.23197 kg'; do
+		grep -qF "$w" model.txt || missing="$missing|$w"
+	done
+else
+	missing="mandoc failed"
+fi
+[ -z "$missing" ] && pass newuser-model-manual || fail newuser-model-manual "$missing"

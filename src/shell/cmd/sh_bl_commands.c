@@ -8,7 +8,7 @@
 
 const lfi_cmddef sh_bl_commands[] = {
 	{ "reference", sh_cmd_reference, NULL, NULL, "reference ?blades=N? ?ring=BOOL? ?elements=N?",
-	  "Makes the current model the reference parameter set of bladesh (bladesh(7), MODELS AND RUNS): steel blades of 0.2 m, "
+	  "Makes the current model the reference parameter set of bladesh (the model and this set: bladesh-model(7)): steel blades of 0.2 m, "
 	  "5 equal elements of a 0.04 m x 0.01 m section at root radius 0.25 m, the reference shroud "
 	  "(131.65 Hz), a friction element between each pair of neighbours with law (31) f_s = 0.6, "
 	  "f_d = 0.3, d = 2 s/m, c_r = 1e-3 m/s, damping ratio 0.005, pitch 6 degrees, at rest and "
