@@ -139,3 +139,17 @@ else
 	missing="mandoc failed"
 fi
 [ -z "$missing" ] && pass newuser-model-manual || fail newuser-model-manual "$missing"
+
+# plots (item 2): three units, three panels; a constant signal's range set
+# (gnuplot says nothing on stderr); the default title says what was run
+"$bin" -c "reference; speed rpm=263.3; friction law=paper d=2; excite harmonic amplitude=15 frequency=131.65
+run name=d2 duration=0.01 record={v2 slipB1 ftB1 nB1} quiet=yes
+plot signals={v2 slipB1 ftB1} script=p3.gp png=p3.png
+plot signals={v2 nB1} script=p2.gp png=p2.png" >/dev/null 2>plot.err
+if grep -q '^set multiplot layout 3,1 title "d2: run of 2 blades at 263.3 rpm, harmonic 15 N at 131.65 Hz, law (31) d=2"$' p3.gp &&
+	[ "$(grep -c '^plot ' p3.gp)" = 3 ] && grep -q '^set y2range \[6.5' p2.gp && grep -q 'format y "%.1s%c"' p2.gp &&
+	{ ! command -v gnuplot >/dev/null 2>&1 || [ ! -s plot.err ]; }; then
+	pass newuser-plot-panels-range-title
+else
+	fail newuser-plot-panels-range-title "$(grep -e multiplot -e range p3.gp p2.gp | tr '\n' '|') $(head -c 200 plot.err)"
+fi

@@ -49,7 +49,12 @@ typedef struct sh_run {
 	int64_t n_end;          /* dofs of the stored state (0: none) */
 	double t_state;         /* time of the stored state, s */
 	char xname[16], xunit[16]; /* the first column ("": t in s; frc: f in Hz) */
+	char desc[200];          /* what was run, for a plot's title ("": none) */
 } sh_run;
+
+/* r->desc from the model it ran (sh_bl_session.c): "NAME: hbm of 2 blades
+ * at 263.3 rpm, harmonic 15 N at 131.65 Hz, law paper d=2". */
+void sh_run_describe(sh_run *r, const bl_model *m, const char *what);
 
 /* The first column's name and unit: t and s unless set. */
 static inline const char *sh_run_xname(const sh_run *r) { return r->xname[0] ? r->xname : "t"; }

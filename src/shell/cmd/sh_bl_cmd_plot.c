@@ -131,52 +131,127 @@ static void axis_label(FILE *fp, const plot_spec *p, const char *u)
 	gp_string(fp, buf);
 }
 
-/* Signals with another unit than the first go on the right axis. */
+/* The distinct units of the plotted signals, in order of first use (at
+ * most SH_PLOT_MAX_UNITS); their count. */
+#define SH_PLOT_MAX_UNITS 8
+static int plot_units(const plot_spec *p, const char **u)
+{
+	int nu = 0;
+	for (int c = 0; c < p->nsig; c++) {
+		const char *s = p->runs[0]->sig[p->col[c]].unit;
+		int k = 0;
+		while (k < nu && strcmp(u[k], s) != 0)
+			k++;
+		if (k == nu && nu < SH_PLOT_MAX_UNITS)
+			u[nu++] = s;
+	}
+	return nu;
+}
+
+/* A constant signal gives gnuplot an empty range, which it widens with a
+ * warning: set the range of the axis of unit u around the value itself. */
+static void gp_range(FILE *fp, const plot_spec *p, const char *u, const char *axis)
+{
+	double lo = INFINITY, hi = -INFINITY;
+	for (int r = 0; r < p->nruns; r++) {
+		const sh_run *run = p->runs[r];
+		for (long i = 0; i < run->nrows; i++) {
+			const double *row = run->data + i * (run->nsig + 1);
+			if (row[0] < p->from || row[0] > p->to)
+				continue;
+			for (int c = 0; c < p->nsig; c++)
+				if (strcmp(run->sig[p->col[r * p->nsig + c]].unit, u) == 0 && isfinite(row[1 + p->col[r * p->nsig + c]])) {
+					lo = fmin(lo, row[1 + p->col[r * p->nsig + c]]);
+					hi = fmax(hi, row[1 + p->col[r * p->nsig + c]]);
+				}
+		}
+	}
+	if (isfinite(lo) && lo == hi) {
+		double d = lo != 0 ? 0.1 * fabs(lo) : 1;
+		fprintf(fp, "set %srange [%.10g:%.10g]\n", axis, lo - d, lo + d);
+	} else {
+		fprintf(fp, "set %srange [*:*]\n", axis);
+	}
+}
+
+/* The plot command of the signals in unit u (all when u is NULL; on y2
+ * those in unit u2): colour by signal, dash by run, the unstable points of
+ * an frc curve dashed. */
+static void gp_plot(FILE *fp, const plot_spec *p, const char *u, const char *u2)
+{
+	const sh_run *r0 = p->runs[0];
+	int first = 1;
+	fprintf(fp, "plot ");
+	for (int r = 0; r < p->nruns; r++)
+		for (int c = 0; c < p->nsig; c++) {
+			const char *uc = r0->sig[p->col[c]].unit;
+			if (u && strcmp(uc, u) != 0 && !(u2 && strcmp(uc, u2) == 0))
+				continue;
+			const char *ax = u2 && strcmp(uc, u2) == 0 ? "axes x1y2" : "axes x1y1";
+			char t[200];
+			snprintf(t, sizeof t, "%s%s%s (%s)", p->nruns > 1 ? p->runs[r]->name : "", p->nruns > 1 ? " " : "",
+				 p->sig[c], uc);
+			int sc = stable_col(p->runs[r]), yc = sc < 0 ? c + 2 : 2 * c + 2;
+			fprintf(fp, "%s$run%d using 1:%d with lines lc %d dt %d %s title ", first ? "" : ", ", r, yc, c + 1,
+				2 * r + 1, ax);
+			gp_string(fp, t);
+			if (sc >= 0)
+				fprintf(fp, ", $run%d using 1:%d with lines lc %d dt 2 %s title \"(unstable)\"", r, yc + 1, c + 1,
+					ax);
+			first = 0;
+		}
+	fprintf(fp, "\n");
+}
+
+/* One or two units: one panel, the second unit on the right axis; more:
+ * one panel per unit, stacked (multiplot). Ticks in engineering notation
+ * with SI prefixes (25u for 2.5e-5). */
 static void gp_script(FILE *fp, const plot_spec *p, const char *terminal, const char *output)
 {
 	const sh_run *r0 = p->runs[0];
-	const char *u0 = r0->sig[p->col[0]].unit, *u1 = NULL;
+	const char *u[SH_PLOT_MAX_UNITS];
+	int nu = plot_units(p, u);
 	for (int r = 0; r < p->nruns; r++)
 		gp_data(fp, p, r);
-	fprintf(fp, "set terminal %s\nset termoption noenhanced\n", terminal);
+	fprintf(fp, "set terminal %s\nset termoption noenhanced\nset encoding utf8\n", terminal);
 	if (output) {
 		fprintf(fp, "set output ");
 		gp_string(fp, output);
 		fputc('\n', fp);
 	}
-	fprintf(fp, "set title ");
-	gp_string(fp, p->title);
-	fprintf(fp, "\nset xlabel \"%s (%s)\"\nset grid\nset key outside bottom center horizontal\n",
+	fprintf(fp, "set xlabel \"%s (%s)\"\nset grid\nset key outside bottom center horizontal\n",
 		p->x ? p->x : sh_run_xname(r0), p->x ? r0->sig[p->xcol[0]].unit : sh_run_xunit(r0));
-	for (int c = 0; c < p->nsig; c++) {
-		const char *u = r0->sig[p->col[c]].unit;
-		if (strcmp(u, u0) != 0 && !u1)
-			u1 = u;
-	}
-	fprintf(fp, "set ylabel ");
-	axis_label(fp, p, u0);
-	if (u1) {
-		fprintf(fp, "\nset y2label ");
-		axis_label(fp, p, u1);
-		fprintf(fp, "\nset y2tics\nset ytics nomirror");
-	}
-	fprintf(fp, "\n");
-	fprintf(fp, "plot ");
-	for (int r = 0; r < p->nruns; r++)
-		for (int c = 0; c < p->nsig; c++) {
-			const char *u = r0->sig[p->col[c]].unit;
-			char t[200];
-			snprintf(t, sizeof t, "%s%s%s (%s)", p->nruns > 1 ? p->runs[r]->name : "",
-				 p->nruns > 1 ? " " : "", p->sig[c], u);
-			int sc = stable_col(p->runs[r]), yc = sc < 0 ? c + 2 : 2 * c + 2;
-			fprintf(fp, "%s$run%d using 1:%d with lines lc %d %s title ", r || c ? ", " : "", r, yc,
-				r * p->nsig + c + 1, strcmp(u, u0) ? "axes x1y2" : "axes x1y1");
-			gp_string(fp, t);
-			if (sc >= 0)
-				fprintf(fp, ", $run%d using 1:%d with lines lc %d dt 2 %s title \"(unstable)\"", r,
-					yc + 1, r * p->nsig + c + 1, strcmp(u, u0) ? "axes x1y2" : "axes x1y1");
+	fprintf(fp, "set format y \"%%.1s%%c\"\nset format y2 \"%%.1s%%c\"\n");
+	if (nu <= 2) {
+		fprintf(fp, "set title ");
+		gp_string(fp, p->title);
+		fprintf(fp, "\nset ylabel ");
+		axis_label(fp, p, u[0]);
+		fputc('\n', fp);
+		gp_range(fp, p, u[0], "y");
+		if (nu == 2) {
+			fprintf(fp, "set y2label ");
+			axis_label(fp, p, u[1]);
+			fprintf(fp, "\nset y2tics\nset ytics nomirror\n");
+			gp_range(fp, p, u[1], "y2");
 		}
-	fprintf(fp, "\n");
+		gp_plot(fp, p, nu == 2 ? u[0] : NULL, nu == 2 ? u[1] : NULL);
+	} else {
+		fprintf(fp, "set multiplot layout %d,1 title ", nu);
+		gp_string(fp, p->title);
+		fprintf(fp, "\nset key inside top right\nset xlabel \"\"\n");
+		for (int k = 0; k < nu; k++) {
+			if (k == nu - 1)   /* the abscissa's label on the last panel only */
+				fprintf(fp, "set xlabel \"%s (%s)\"\n", p->x ? p->x : sh_run_xname(r0),
+					p->x ? r0->sig[p->xcol[0]].unit : sh_run_xunit(r0));
+			fprintf(fp, "set ylabel ");
+			axis_label(fp, p, u[k]);
+			fputc('\n', fp);
+			gp_range(fp, p, u[k], "y");
+			gp_plot(fp, p, u[k], NULL);
+		}
+		fprintf(fp, "unset multiplot\n");
+	}
 	if (output)
 		fprintf(fp, "unset output\n");
 }
@@ -383,14 +458,17 @@ lfi_status sh_cmd_plot(lfi_interp *in, int argc, char **argv, void *client)
 		return LFI_ERROR;
 	plot_spec p = { 0 };
 	const char *script = NULL;
-	char term[128], deftitle[160];
+	char term[128], deftitle[240];
 	lfi_status st = LFI_ERROR;
 	if (plot_runs(in, s, k, &p) || plot_signals(in, k, &p) ||
 	    lfi_keys_double(in, k, "from", -INFINITY, &p.from) || lfi_keys_double(in, k, "to", INFINITY, &p.to) ||
 	    lfi_keys_string(in, k, "png", NULL, &p.png) || lfi_keys_string(in, k, "script", NULL, &script) ||
 	    lfi_keys_string(in, k, "size", "1000x600", &p.size))
 		goto out;
-	snprintf(deftitle, sizeof deftitle, "run %s", p.runs[0]->name);
+	if (p.nruns == 1 && p.runs[0]->desc[0])
+		snprintf(deftitle, sizeof deftitle, "%s", p.runs[0]->desc);
+	else
+		snprintf(deftitle, sizeof deftitle, "run %s", p.runs[0]->name);
 	if (lfi_keys_string(in, k, "title", deftitle, &p.title))
 		goto out;
 	int w, h;

@@ -397,6 +397,7 @@ lfi_status sh_cmd_run(lfi_interp *in, int argc, char **argv, void *client)
 		goto out;
 	st = run_integrate(in, s, k, sys, r);
 	if (r->nrows > 0 || st == LFI_OK) {
+		sh_run_describe(r, s->model, "run");
 		if (sh_put_run(s, r)) {
 			lfi_error(in, "out of memory");
 			st = LFI_ERROR;

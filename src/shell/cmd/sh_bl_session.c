@@ -130,6 +130,27 @@ sh_run *sh_find_run(sh_session *s, const char *name)
 
 /* The newest run is always last: a run that replaces one of the same name
  * moves to the end. */
+void sh_run_describe(sh_run *r, const bl_model *m, const char *what)
+{
+	char ex[80] = "no excitation", law[60] = "no friction";
+	const bl_excitation_def *x = &m->exc;
+	if (x->kind == BL_EXC_HARMONIC)
+		snprintf(ex, sizeof ex, "harmonic %g N at %g Hz", x->F0, x->freq);
+	else if (x->kind == BL_EXC_PULSES)
+		snprintf(ex, sizeof ex, "pulses of %g N every %g s", x->F0, x->period);
+	else if (x->kind == BL_EXC_TABLE)
+		snprintf(ex, sizeof ex, "a force table");
+	if (m->base.on)
+		snprintf(ex, sizeof ex, "base motion");
+	const char *ln = m->nfric > 0 ? m->fric[0].law.name : NULL;
+	if (ln && strcmp(ln, "paper") == 0)
+		snprintf(law, sizeof law, "law (31) d=%g", m->fric[0].law.p[2]);
+	else if (ln && strcmp(ln, "none") != 0)
+		snprintf(law, sizeof law, "law %s", ln);
+	snprintf(r->desc, sizeof r->desc, "%s: %s of %d blade%s%s at %g rpm, %s, %s", r->name, what, m->nblades,
+		 m->nblades == 1 ? "" : "s", m->ring ? " (ring)" : "", m->rpm, ex, law);
+}
+
 int sh_put_run(sh_session *s, sh_run *r)
 {
 	for (int k = 0; k < s->nrun; k++)

@@ -244,6 +244,7 @@ static lfi_status frc_run(lfi_interp *in, sh_session *s, lfi_keys *k, sh_hb_setu
 	}
 	snprintf(r->xname, sizeof r->xname, "%s", par.name);   /* table and plot: f/Hz, pull/N, ... */
 	snprintf(r->xunit, sizeof r->xunit, "%s", par.unit);
+	sh_run_describe(r, s->model, par.kind == SH_FRC_FREQUENCY ? "frc" : "frc in a parameter");
 	if (frc_columns(u, r)) {
 		sh_frc_param_free(&par);
 		lfi_error(in, "out of memory");

@@ -90,6 +90,7 @@ static lfi_status hbm_keep(lfi_interp *in, sh_session *s, sh_hb_setup *u, const 
 	r->res.wall_s = wall;
 	r->res.bad_dof = -1;
 	snprintf(r->status_msg, sizeof r->status_msg, "steady state by harmonic balance");
+	sh_run_describe(r, s->model, "hbm");
 	if (hbm_state(u, Q, r)) {
 		sh_run_free(r);
 		lfi_error(in, "out of memory");
