@@ -43,7 +43,7 @@ const lfi_cmddef sh_bl_commands[] = {
 	  "  blade tapered material=steel sections={s1 s2 s3} length=0.2 shroud=ref",
 	  sh_keys_blade },
 	{ "row", sh_cmd_row, NULL, NULL, "row blades=NAMES ?count=N? ?pitch_deg=DEG?",
-	  "Makes the current model a row of count blades (default: as many as named, at least 2), "
+	  "Makes the current model a row of count blades (default: as many as named; count=1 is one blade alone, such as a lumped oscillator on its own, and has no friction element), "
 	  "taken in turn from the list of blade names, with a friction element between each pair of "
 	  "neighbours (kept from the model before, or the reference element). pitch_deg is the "
 	  "angle between neighbouring blades (default 6). Speed, damping and excitation are kept.",
