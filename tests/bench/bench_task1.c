@@ -501,6 +501,55 @@ static void bench_default(const bl_system *s, const rec *ref, rec *a, int nrep, 
 	bl_reduction_free(r6);
 }
 
+/* task1_best_*: the fastest setting found that reaches rel. err. 1e-4
+ * against the tight reference. For each model (full, reduced to K modes a
+ * blade) and method, rtol falls from BEST_RTOL0 by factors of 3 until the
+ * error is below BEST_ERR; the fastest of those (then timed as the minimum
+ * of nrep runs) is the line. atol = rtol * BEST_ATOL_REL (m; velocities
+ * 1000 times that, the driver's default). */
+#define BEST_ERR 1e-4
+#define BEST_RTOL0 1e-3
+#define BEST_TRIES 6
+#define BEST_ATOL_REL 1e-5
+static void bench_best(const bl_system *s, const rec *ref, int nrep)
+{
+	int ks[4] = { 0, 6, 8, 12 };
+	bl_method ms[2] = { BL_METHOD_BS23, BL_METHOD_BDF };
+	double best_w = INFINITY, best_e = 0, best_rt = 0;
+	int best_k = -1, best_m = 0;
+	for (int q = 0; q < 4; q++) {
+		double tred;
+		bl_reduction *r = ks[q] ? reduce(s, ks[q], &tred) : NULL;
+		const bl_system *rs = r ? bl_reduction_system(r) : s;
+		rec a = new_rec(rs);
+		for (int m = 0; m < 2; m++) {
+			double rt = BEST_RTOL0;
+			for (int t = 0; t < BEST_TRIES; t++, rt /= 3) {
+				bl_run_result x = run(rs, ms[m], rt, rt * BEST_ATOL_REL, 0, 0, 1.0, &a);
+				double e = rel_err(&a, ref);
+				if (e > BEST_ERR)
+					continue;
+				x = run_min(rs, ms[m], rt, rt * BEST_ATOL_REL, 0, 0, 1.0, &a, nrep);
+				if (x.wall_s < best_w) {
+					best_w = x.wall_s, best_e = rel_err(&a, ref), best_rt = rt;
+					best_k = ks[q], best_m = m;
+				}
+				break;
+			}
+		}
+		free(a.v);
+		bl_reduction_free(r);
+	}
+	if (best_k < 0) {
+		printf("task1_best_settings: none reached %.0e\n", BEST_ERR);
+		return;
+	}
+	printf("task1_best_wall_s: %.3f\n", best_w);
+	printf("task1_best_rel_err: %.3g\n", best_e);
+	printf("task1_best_settings: reduce=%d method=%s rtol=%.3g atol=%.3g\n", best_k,
+	       ms[best_m] == BL_METHOD_BS23 ? "bs23" : "bdf", best_rt, best_rt * BEST_ATOL_REL);
+}
+
 int main(void)
 {
 	double rtol = 3e-3, atol = 1e-8;   /* the accuracy class of the bench: v2 error < 1e-3 */
@@ -558,6 +607,7 @@ int main(void)
 	printf("task1_bdf_energy_balance_rel: %.3g\n", fabs(rb.energy.balance) / fabs(rb.energy.work));
 
 	bench_default(s, &ref, &a, nrep, rtol, atol);
+	bench_best(s, &ref, nrep);
 
 	/* BS23 at an accuracy no better than BDF's: loosen until its error is >= BDF's */
 	double rt = rtol, at = atol, es = 0;
