@@ -237,8 +237,47 @@ static lfi_status lfi_eval_words(lfi_interp *in, lfi_level *L, lfi_parser *p, lf
 }
 
 /* The error for an unknown command, with the closest name. */
+/* A code point that prints as nothing or as a blank: a pasted no-break
+ * space, a zero-width space or joiner, a soft hyphen, a byte-order mark. */
+static int invisible(unsigned cp)
+{
+	return cp < 0x20 || cp == 0x7f || cp == 0xa0 || cp == 0xad || (cp >= 0x2000 && cp <= 0x200f) ||
+	       cp == 0x2028 || cp == 0x2029 || cp == 0x202f || cp == 0x205f || cp == 0x2060 || cp == 0xfeff;
+}
+
+/* name with each invisible character written as <U+XXXX> into out (n
+ * bytes); 1 if there was one. */
+static int show_invisible(const char *name, char *out, size_t n)
+{
+	size_t len = strlen(name), o = 0;
+	int any = 0;
+	for (size_t i = 0; i < len && o + 12 < n;) {
+		const unsigned char *s = (const unsigned char *)name + i;
+		int k = lfi_utf8_len(name + i, len - i);
+		unsigned cp = k == 1 ? s[0] : k == 2 ? (s[0] & 0x1fu) << 6 | (s[1] & 0x3fu)
+				 : k == 3 ? (s[0] & 0x0fu) << 12 | (s[1] & 0x3fu) << 6 | (s[2] & 0x3fu)
+					  : (s[0] & 0x07u) << 18 | (s[1] & 0x3fu) << 12 | (s[2] & 0x3fu) << 6 | (s[3] & 0x3fu);
+		if (invisible(cp)) {
+			o += (size_t)snprintf(out + o, n - o, "<U+%04X>", cp);
+			any = 1;
+		} else {
+			memcpy(out + o, name + i, (size_t)k);
+			o += (size_t)k;
+		}
+		i += (size_t)k;
+	}
+	out[o] = '\0';
+	return any;
+}
+
 static lfi_status lfi_unknown(lfi_interp *in, const char *name)
 {
+	char shown[400];
+	if (show_invisible(name, shown, sizeof shown)) {
+		lfi_error(in, "unknown command '%.300s': it holds an invisible character (shown as <U+XXXX>), "
+			  "pasted perhaps; retype it", shown);
+		return LFI_ERROR;
+	}
 	size_t n;
 	lfi_entry **v = lfi_map_sorted(&in->cmds, &n);
 	const char **names = malloc((n + 1) * sizeof *names);

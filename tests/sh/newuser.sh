@@ -153,3 +153,24 @@ if grep -q '^set multiplot layout 3,1 title "d2: run of 2 blades at 263.3 rpm, h
 else
 	fail newuser-plot-panels-range-title "$(grep -e multiplot -e range p3.gp p2.gp | tr '\n' '|') $(head -c 200 plot.err)"
 fi
+
+# a pasted no-break space in a command name is shown (item 10)
+"$bin" -c "$(printf 'reference\302\240blades=2')" >nb.out 2>nb.err
+if [ $? -ne 0 ] && grep -q "unknown command 'reference<U+00A0>blades=2': it holds an invisible character" nb.err; then
+	pass newuser-invisible-character
+else
+	fail newuser-invisible-character "$(head -c 300 nb.err)"
+fi
+
+# the progress line gives the time left (item 10); it prints at a terminal
+# only, so this needs script(1) for a pseudo-terminal
+if command -v script >/dev/null 2>&1; then
+	script -qec "$bin -c 'reference; speed rpm=263.3; excite harmonic amplitude=15 frequency=131.65; run duration=1 quiet=yes'" /dev/null >eta.out 2>&1 </dev/null
+	if tr '\r' '\n' <eta.out | grep -q 'run run1: t = .* s of 1 ([0-9]*%, about [0-9]* s left)'; then
+		pass newuser-progress-time-left
+	else
+		fail newuser-progress-time-left "$(tr '\r' '\n' <eta.out | head -c 300)"
+	fi
+else
+	echo "SKIP newuser-progress-time-left: script(1) is not installed"
+fi

@@ -54,6 +54,7 @@ typedef struct run_ctx {
 	double last_print;
 	int oom;
 	const char *written;     /* interrupted: the out= file written with the samples so far */
+	double wall0;            /* when the run started (wall clock, s) */
 } run_ctx;
 
 static double wall_now(void)
@@ -95,8 +96,12 @@ static int record(void *p, double t, const double *q, const double *qd, const bl
 	if (c->progress) {
 		double now = wall_now();
 		if (now - c->last_print > 0.25) {
-			fprintf(stderr, "\rrun %s: t = %.4g s of %g (%.0f%%) ", r->name, t, c->t1,
-				100 * (t - c->t0) / (c->t1 - c->t0));
+			/* the time left, from the pace so far (not for steady=, whose end is unknown) */
+			double frac = (t - c->t0) / (c->t1 - c->t0), left = (now - c->wall0) * (1 - frac) / frac;
+			char eta[48] = "";
+			if (!c->steady && frac > 0.01 && isfinite(left))
+				snprintf(eta, sizeof eta, ", about %.0f s left", left);
+			fprintf(stderr, "\r\033[Krun %s: t = %.4g s of %g (%.0f%%%s) ", r->name, t, c->t1, 100 * frac, eta);
 			c->last_print = now;
 		}
 	}
@@ -331,7 +336,7 @@ static lfi_status run_integrate(lfi_interp *in, sh_session *s, lfi_keys *k, cons
 	sh_warn_model(s, sys);
 	sh_warn_sampling(sys, o.dt_out, o.t1 - o.t0);
 	const bl_system *run_sys = red ? bl_reduction_system(red) : sys;
-	run_ctx c = { in, run_sys, r, o.t0, o.t1, use_steady ? &st : NULL, 0, isatty(2), wall_now(), 0, NULL };
+	run_ctx c = { in, run_sys, r, o.t0, o.t1, use_steady ? &st : NULL, 0, isatty(2), wall_now(), 0, NULL, wall_now() };
 	o.interrupt = lfi_interrupt_flag(in);   /* after every step, not only at outputs */
 	bl_err e = { "" };
 	int rc = bl_integrate(run_sys, &o, record, &c, &r->res, &e);
