@@ -9,7 +9,7 @@
 
 #define DEG (M_PI / 180.0)
 
-/* Puts the reference library objects (MODEL.md section 7) in the session. */
+/* Puts the reference library objects (bladesh-model(7), REFERENCE PARAMETER SET) in the session. */
 static int reference_library(sh_session *s)
 {
 	const bl_blade_def *b = &s->model->blades[0];
