@@ -190,6 +190,16 @@ lfi_status sh_cmd_ground(lfi_interp *in, int argc, char **argv, void *client);
 /* law= and its parameters (the keys of sh_keys_friction) into out, keys
  * not given from cur (sh_bl_cmd_model.c). */
 lfi_status sh_friction_law_keys(lfi_interp *in, lfi_keys *k, const bl_law *cur, bl_law *out);
+/* The keyspec rows of the law's parameters that sh_friction_law_keys reads,
+ * for the keyspecs of friction and ground (one source for both). */
+#define SH_LAW_KEYSPECS \
+	{ "fs", LFI_KEY_DOUBLE, 0, NULL, "paper: static coefficient f_s" }, \
+	{ "fd", LFI_KEY_DOUBLE, 0, NULL, "paper: dynamic coefficient f_d" }, \
+	{ "d", LFI_KEY_DOUBLE, 0, NULL, "paper: coefficient of decrease d, s/m" }, \
+	{ "cr", LFI_KEY_DOUBLE, 0, NULL, "paper: critical slip velocity c_r, m/s" }, \
+	{ "f", LFI_KEY_DOUBLE, 0, NULL, "tanh, coulomb: coefficient f (default f_d)" }, \
+	{ "ceps", LFI_KEY_DOUBLE, 0, NULL, "tanh: velocity scale c_eps, m/s (default c_r)" }, \
+	{ "eps", LFI_KEY_DOUBLE, 0, NULL, "coulomb: regularization velocity, m/s (default c_r)" },
 lfi_status sh_cmd_show(lfi_interp *in, int argc, char **argv, void *client);
 lfi_status sh_cmd_reset(lfi_interp *in, int argc, char **argv, void *client);
 lfi_status sh_cmd_modes(lfi_interp *in, int argc, char **argv, void *client);

@@ -53,13 +53,7 @@ const lfi_keyspec sh_keys_ground[] = {
 	{ "arm", LFI_KEY_DOUBLE, 0, NULL, "arm r of the contact from the shroud centre, m (beam blades; default 0)" },
 	{ "kt", LFI_KEY_DOUBLE, 0, NULL, "tangential contact stiffness k_t, N/m (default 0: rigid)" },
 	{ "law", LFI_KEY_ENUM, 0, "paper|tanh|coulomb|none", "friction law (default paper, law (31))" },
-	{ "fs", LFI_KEY_DOUBLE, 0, NULL, "paper: static coefficient f_s" },
-	{ "fd", LFI_KEY_DOUBLE, 0, NULL, "paper: dynamic coefficient f_d" },
-	{ "d", LFI_KEY_DOUBLE, 0, NULL, "paper: coefficient of decrease d, s/m" },
-	{ "cr", LFI_KEY_DOUBLE, 0, NULL, "paper: critical slip velocity c_r, m/s" },
-	{ "f", LFI_KEY_DOUBLE, 0, NULL, "tanh, coulomb: coefficient f (default f_d)" },
-	{ "ceps", LFI_KEY_DOUBLE, 0, NULL, "tanh: velocity scale c_eps, m/s (default c_r)" },
-	{ "eps", LFI_KEY_DOUBLE, 0, NULL, "coulomb: regularization velocity, m/s (default c_r)" },
+	SH_LAW_KEYSPECS
 	{ NULL, 0, 0, NULL, NULL }
 };
 

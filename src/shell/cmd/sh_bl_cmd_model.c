@@ -308,13 +308,7 @@ enum { LAW_PAPER, LAW_TANH, LAW_COULOMB, LAW_NONE, LAW_COUNT };
 const lfi_keyspec sh_keys_friction[] = {
 	{ "law", LFI_KEY_ENUM, 0, "paper|tanh|coulomb|none", "friction law (default paper, law (31))" },
 	{ "element", LFI_KEY_STRING, 0, NULL, "which element, 1 ... N, or all (default)" },
-	{ "fs", LFI_KEY_DOUBLE, 0, NULL, "paper: static coefficient f_s" },
-	{ "fd", LFI_KEY_DOUBLE, 0, NULL, "paper: dynamic coefficient f_d" },
-	{ "d", LFI_KEY_DOUBLE, 0, NULL, "paper: coefficient of decrease d, s/m" },
-	{ "cr", LFI_KEY_DOUBLE, 0, NULL, "paper: critical slip velocity c_r, m/s" },
-	{ "f", LFI_KEY_DOUBLE, 0, NULL, "tanh, coulomb: coefficient f (default f_d)" },
-	{ "ceps", LFI_KEY_DOUBLE, 0, NULL, "tanh: velocity scale c_eps, m/s (default c_r)" },
-	{ "eps", LFI_KEY_DOUBLE, 0, NULL, "coulomb: regularization velocity, m/s (default c_r)" },
+	SH_LAW_KEYSPECS
 	{ NULL, 0, 0, NULL, NULL }
 };
 
