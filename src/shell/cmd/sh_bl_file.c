@@ -113,21 +113,6 @@ void sh_afile_abort(sh_afile *f)
 	afile_free(f);
 }
 
-/* A column header word: name/unit, name/(m/s) for a compound unit. */
-static void header_word(FILE *fp, const sh_signal *s)
-{
-	if (strchr(s->unit, '/'))
-		fprintf(fp, " %s/(%s)", s->name, s->unit);
-	else
-		fprintf(fp, " %s/%s", s->name, s->unit);
-}
-
-/* Column c of the table: cols[c], or c itself when cols is NULL. */
-static int col_at(const int *cols, int c)
-{
-	return cols ? cols[c] : c;
-}
-
 lfi_status sh_afile_done(lfi_interp *in, sh_afile *f, int bad, const char *path)
 {
 	char err[600];
@@ -145,23 +130,5 @@ lfi_status sh_afile_done(lfi_interp *in, sh_afile *f, int bad, const char *path)
 
 int sh_run_write(sh_afile *f, const sh_run *r, const int *cols, int ncols, double from, double to)
 {
-	FILE *fp = f->fp;
-	if (!cols)
-		ncols = r->nsig;
-	fprintf(fp, "# %s/%s", sh_run_xname(r), sh_run_xunit(r));
-	for (int c = 0; c < ncols; c++)
-		header_word(fp, &r->sig[col_at(cols, c)]);
-	fputc('\n', fp);
-	int w = r->nsig + 1;
-	for (long i = 0; i < r->nrows; i++) {
-		const double *row = r->data + i * w;
-		if (row[0] < from || row[0] > to)
-			continue;
-		fprintf(fp, "%.10g", row[0]);
-		for (int c = 0; c < ncols; c++)
-			fprintf(fp, " %.10g", row[1 + col_at(cols, c)]);
-		if (fputc('\n', fp) == EOF)
-			return -1;
-	}
-	return ferror(fp) ? -1 : 0;
+	return sh_run_write_as(f, r, cols, ncols, from, to, SH_FMT_TEXT);
 }

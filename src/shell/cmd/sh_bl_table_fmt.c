@@ -12,7 +12,9 @@
  *        row-major (C) order; the names, which it cannot hold, go to
  *        standard error.
  *
- * The format comes from format=, else from the out= file's extension. */
+ * The format comes from format=, else from the out= file's extension; the
+ * text format (sh_run_write) is the same writer with a '#' header and
+ * blanks. */
 #include "sh_bl.h"
 
 #include <stdint.h>
@@ -99,12 +101,11 @@ int sh_run_write_as(sh_afile *f, const sh_run *r, const int *cols, int ncols, do
 	FILE *fp = sh_afile_stream(f);
 	if (!cols)
 		ncols = r->nsig;
-	if (fmt == SH_FMT_TEXT)
-		return sh_run_write(f, r, cols, ncols, from, to);
 	if (fmt == SH_FMT_NPY)
 		return write_npy(fp, r, cols, ncols, from, to);
-	char sep = fmt == SH_FMT_CSV ? ',' : '\t';
-	fprintf(fp, "%s/%s", sh_run_xname(r), sh_run_xunit(r));
+	/* text: bladesh's own, a '#' header and blanks; csv, tsv: a plain first line */
+	char sep = fmt == SH_FMT_CSV ? ',' : fmt == SH_FMT_TSV ? '\t' : ' ';
+	fprintf(fp, "%s%s/%s", fmt == SH_FMT_TEXT ? "# " : "", sh_run_xname(r), sh_run_xunit(r));
 	for (int c = 0; c < ncols; c++) {
 		const sh_signal *s = &r->sig[col_of(cols, c)];
 		fprintf(fp, strchr(s->unit, '/') ? "%c%s/(%s)" : "%c%s/%s", sep, s->name, s->unit);
