@@ -9,37 +9,35 @@
 #include "sh_complete.h"
 
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 typedef void (*add_fn)(void *actx, const char *value);
 
-/* the signal names of the current model (as `signals` lists them) */
+/* the signal names of the current model: the first words of the signals
+ * command's table (sh_signal_table, the one list of them) */
 static void model_signals(sh_session *s, add_fn add, void *actx)
 {
 	bl_err e = { "" };
 	bl_system *sys = s->have_model ? bl_assemble(s->model, &e) : NULL;
-	char w[SH_NAME_MAX + 8];
-	static const char *const per_blade[] = { "v", "psi", "phi", "vs", "force", "vdot" };
-	static const char *const energies[] = { "ekin", "epot", "work", "visc", "fric", "balance" };
-	for (int b = 0; sys && b < sys->nblades; b++)
-		for (size_t i = 0; i < sizeof per_blade / sizeof *per_blade; i++) {
-			snprintf(w, sizeof w, "%s%d", per_blade[i], b + 1);
-			add(actx, w);
-		}
-	for (int c = 0; sys && c < sys->ncontacts; c++) {
-		const bl_contact *ct = &sys->contacts[c];
-		static const char *const pre[] = { "slip", "ft", "n" };
-		for (int i = 0; i < 3 && ct->element >= 0; i++) {
-			snprintf(w, sizeof w, "%s%c%d", pre[i], ct->side, ct->element + 1);
+	char *text = NULL;
+	size_t len = 0;
+	FILE *fp = sys ? open_memstream(&text, &len) : NULL;
+	if (fp) {
+		sh_signal_table(sys, fp);
+		fclose(fp);
+	}
+	for (char *line = text, *nl; line && *line; line = nl ? nl + 1 : NULL) {
+		nl = strchr(line, '\n');
+		size_t n = strcspn(line, " \n");
+		if (*line != '#' && n > 0 && n < SH_NAME_MAX) {
+			char w[SH_NAME_MAX];
+			memcpy(w, line, n);
+			w[n] = '\0';
 			add(actx, w);
 		}
 	}
-	for (int k = 0; sys && k < sys->nelements; k++) {
-		snprintf(w, sizeof w, "ve%d", k + 1);
-		add(actx, w);
-	}
-	for (size_t i = 0; sys && i < sizeof energies / sizeof *energies; i++)
-		add(actx, energies[i]);
+	free(text);
 	bl_system_free(sys);
 }
 

@@ -105,6 +105,8 @@ int sh_name_ok(lfi_interp *in, const char *name, int argi);
 int sh_need_model(lfi_interp *in, sh_session *s);
 /* Assembles the current model; sets the error on failure. */
 bl_system *sh_assemble(lfi_interp *in, sh_session *s);
+/* The signal table of sys (signals): "NAME UNIT WHAT" lines (sh_bl_cmd_show.c). */
+void sh_signal_table(const bl_system *sys, FILE *fp);
 /* Warnings before run, hbm and frc (sh_bl_warn.c): friction elements
  * without normal force, the inter-blade phase at rest; once per state. */
 void sh_warn_model(sh_session *s, const bl_system *sys);

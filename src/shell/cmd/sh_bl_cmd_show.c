@@ -168,7 +168,54 @@ lfi_status sh_cmd_reset(lfi_interp *in, int argc, char **argv, void *client)
 	return LFI_OK;
 }
 
-/* Prints the signal names of the current model, one per line with unit. */
+/* The signal names of sys, one per line with unit and meaning, under a
+ * "#" header: the signals command, and tab completion (sh_app_complete.c). */
+void sh_signal_table(const bl_system *sys, FILE *fp)
+{
+	fprintf(fp, "# signal unit what\n");
+	for (int b = 0; b < sys->nblades; b++) {
+		if (sys->blades[b].shroud_psi < 0) {   /* a lumped oscillator: v only */
+			fprintf(fp, "v%d m displacement of blade %d (lumped oscillator, absolute)\n", b + 1, b + 1);
+			fprintf(fp, "force%d N excitation force on blade %d (with the base's k u + c u')\n", b + 1, b + 1);
+			if (sys->base.on)
+				fprintf(fp, "base%d m base displacement u of blade %d\nbasedot%d m/s its velocity u'\n",
+				       b + 1, b + 1, b + 1);
+			continue;
+		}
+		fprintf(fp, "v%d m shroud displacement of blade %d\n", b + 1, b + 1);
+		fprintf(fp, "psi%d rad shroud slope of blade %d\n", b + 1, b + 1);
+		fprintf(fp, "phi%d rad shroud twist of blade %d\n", b + 1, b + 1);
+		fprintf(fp, "vs%d m displacement the sensor sees on blade %d (v + e phi, sensor-offset)\n", b + 1, b + 1);
+		fprintf(fp, "force%d N excitation force on blade %d\n", b + 1, b + 1);
+	}
+	for (int c = 0; c < sys->ncontacts; c++) {
+		const bl_contact *ct = &sys->contacts[c];
+		int k = ct->element + 1;
+		if (ct->element < 0)
+			continue;   /* drag of quadratic-damping, not a friction contact */
+		if (ct->side == 'G') {
+			fprintf(fp, "slipG%d m/s slip velocity at the ground contact of blade %d\n", k, k);
+			fprintf(fp, "ftG%d N friction force at the ground contact of blade %d\n", k, k);
+			fprintf(fp, "nG%d N normal force at the ground contact of blade %d\n", k, k);
+			continue;
+		}
+		fprintf(fp, "slip%c%d m/s slip velocity at contact %c of friction element %d\n", ct->side, k, ct->side, k);
+		fprintf(fp, "ft%c%d N friction force at contact %c of friction element %d\n", ct->side, k, ct->side, k);
+		fprintf(fp, "n%c%d N normal force at contact %c of friction element %d\n", ct->side, k, ct->side, k);
+	}
+	for (int k = 0; k < sys->nelements; k++)
+		fprintf(fp, "ve%d m displacement of friction element %d\n", k + 1, k + 1);
+	static const char *const en[] = { "ekin kinetic", "epot potential", "work excitation-work",
+					   "visc viscous-dissipation", "fric friction-dissipation", "balance balance-error" };
+	for (int i = 0; i < 6; i++) {
+		char nm[32];
+		const char *sp = strchr(en[i], ' ');
+		snprintf(nm, sizeof nm, "%.*s", (int)(sp - en[i]), en[i]);
+		fprintf(fp, "%s J %s energy\n", nm, sp + 1);
+	}
+	fprintf(fp, "# also vB_N psiB_N phiB_N (node N of blade B), vdotB psidotB phidotB, vedotK\n");
+}
+
 lfi_status sh_cmd_signals(lfi_interp *in, int argc, char **argv, void *client)
 {
 	sh_session *s = sh_app_bl(client);
@@ -179,48 +226,7 @@ lfi_status sh_cmd_signals(lfi_interp *in, int argc, char **argv, void *client)
 	bl_system *sys = sh_assemble(in, s);
 	if (!sys)
 		return LFI_ERROR;
-	printf("# signal unit what\n");
-	for (int b = 0; b < sys->nblades; b++) {
-		if (sys->blades[b].shroud_psi < 0) {   /* a lumped oscillator: v only */
-			printf("v%d m displacement of blade %d (lumped oscillator, absolute)\n", b + 1, b + 1);
-			printf("force%d N excitation force on blade %d (with the base's k u + c u')\n", b + 1, b + 1);
-			if (sys->base.on)
-				printf("base%d m base displacement u of blade %d\nbasedot%d m/s its velocity u'\n",
-				       b + 1, b + 1, b + 1);
-			continue;
-		}
-		printf("v%d m shroud displacement of blade %d\n", b + 1, b + 1);
-		printf("psi%d rad shroud slope of blade %d\n", b + 1, b + 1);
-		printf("phi%d rad shroud twist of blade %d\n", b + 1, b + 1);
-		printf("vs%d m displacement the sensor sees on blade %d (v + e phi, sensor-offset)\n", b + 1, b + 1);
-		printf("force%d N excitation force on blade %d\n", b + 1, b + 1);
-	}
-	for (int c = 0; c < sys->ncontacts; c++) {
-		const bl_contact *ct = &sys->contacts[c];
-		int k = ct->element + 1;
-		if (ct->element < 0)
-			continue;   /* drag of quadratic-damping, not a friction contact */
-		if (ct->side == 'G') {
-			printf("slipG%d m/s slip velocity at the ground contact of blade %d\n", k, k);
-			printf("ftG%d N friction force at the ground contact of blade %d\n", k, k);
-			printf("nG%d N normal force at the ground contact of blade %d\n", k, k);
-			continue;
-		}
-		printf("slip%c%d m/s slip velocity at contact %c of friction element %d\n", ct->side, k, ct->side, k);
-		printf("ft%c%d N friction force at contact %c of friction element %d\n", ct->side, k, ct->side, k);
-		printf("n%c%d N normal force at contact %c of friction element %d\n", ct->side, k, ct->side, k);
-	}
-	for (int k = 0; k < sys->nelements; k++)
-		printf("ve%d m displacement of friction element %d\n", k + 1, k + 1);
-	static const char *const en[] = { "ekin kinetic", "epot potential", "work excitation-work",
-					   "visc viscous-dissipation", "fric friction-dissipation", "balance balance-error" };
-	for (int i = 0; i < 6; i++) {
-		char nm[32];
-		const char *sp = strchr(en[i], ' ');
-		snprintf(nm, sizeof nm, "%.*s", (int)(sp - en[i]), en[i]);
-		printf("%s J %s energy\n", nm, sp + 1);
-	}
-	printf("# also vB_N psiB_N phiB_N (node N of blade B), vdotB psidotB phidotB, vedotK\n");
+	sh_signal_table(sys, stdout);
 	bl_system_free(sys);
 	lfi_set_result(in, "");
 	return LFI_OK;
